@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(handover VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(HANDOVER_BUILD_TESTS "Build the unit and property tests" ON)
+option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+
+# Shipped configs are found here unless the user points elsewhere.
+set(HANDOVER_CONFIG_DIR "${CMAKE_SOURCE_DIR}/configs")
+
+add_subdirectory(core)
+add_subdirectory(plants)
+add_subdirectory(pha)
+add_subdirectory(properties)
+add_subdirectory(tools)
+
+if(HANDOVER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(HANDOVER_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+add_library(handover_core
+  atomic_file.cpp
+  config.cpp
+  csv.cpp
+  error.cpp
+  modes.cpp
+  random.cpp
+  task.cpp
+  trace.cpp
+  trajectory.cpp
+)
+add_library(handover::core ALIAS handover_core)
+target_include_directories(handover_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_compile_definitions(handover_core PUBLIC
+  HANDOVER_CONFIG_DIR="${HANDOVER_CONFIG_DIR}")

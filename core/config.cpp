@@ -1,0 +1,193 @@
+#include "core/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace handover {
+namespace {
+
+std::string describe(const Range& range) {
+  std::ostringstream text;
+  text << "[" << range.min << ", " << range.max << "]";
+  return text.str();
+}
+
+}  // namespace
+
+ConfigMap::ConfigMap(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+ConfigMap ConfigMap::load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open file for reading");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_text(text.str(), path);
+}
+
+ConfigMap ConfigMap::load_text(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(name, 0, "", "expected a YAML mapping at the top level");
+  return ConfigMap(root, std::make_shared<const std::string>(name), "");
+}
+
+std::string ConfigMap::field(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+int ConfigMap::line_of(const YAML::Node& node) const {
+  return node.Mark().is_null() ? 0 : node.Mark().line + 1;
+}
+
+InputError ConfigMap::error(const std::string& key, const std::string& message) const {
+  YAML::Node child = node_[key];
+  int line = child.IsDefined() ? line_of(child) : line_of(node_);
+  return InputError(*file_, line, field(key), message);
+}
+
+bool ConfigMap::has(const std::string& key) const {
+  used_.insert(key);
+  return node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node ConfigMap::required(const std::string& key) const {
+  used_.insert(key);
+  YAML::Node child = node_[key];
+  if (!child.IsDefined() || child.IsNull()) throw error(key, "missing required field");
+  return child;
+}
+
+double ConfigMap::scalar_number(const YAML::Node& node, const std::string& name,
+                                Range range) const {
+  if (!node.IsScalar())
+    throw InputError(*file_, line_of(node), name, "expected a number");
+  double value = 0.0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(*file_, line_of(node), name,
+                     "expected a number, found '" + node.Scalar() + "'");
+  }
+  if (!std::isfinite(value))
+    throw InputError(*file_, line_of(node), name, "expected a finite number");
+  if (value < range.min || value > range.max)
+    throw InputError(*file_, line_of(node), name,
+                     "value " + node.Scalar() + " outside the allowed range " + describe(range));
+  return value;
+}
+
+double ConfigMap::number(const std::string& key, Range range) const {
+  return scalar_number(required(key), field(key), range);
+}
+
+double ConfigMap::number_or(const std::string& key, double fallback, Range range) const {
+  return has(key) ? number(key, range) : fallback;
+}
+
+int ConfigMap::integer(const std::string& key, Range range) const {
+  double value = number(key, range);
+  if (value != std::floor(value) || std::abs(value) > 2e9)
+    throw error(key, "expected a whole number");
+  return static_cast<int>(value);
+}
+
+int ConfigMap::integer_or(const std::string& key, int fallback, Range range) const {
+  return has(key) ? integer(key, range) : fallback;
+}
+
+bool ConfigMap::boolean_or(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  YAML::Node node = required(key);
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw error(key, "expected true or false");
+  }
+}
+
+std::string ConfigMap::text(const std::string& key) const {
+  YAML::Node node = required(key);
+  if (!node.IsScalar()) throw error(key, "expected a text value");
+  return node.Scalar();
+}
+
+std::string ConfigMap::text_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? text(key) : fallback;
+}
+
+std::vector<double> ConfigMap::numbers(const std::string& key, size_t size, Range range) const {
+  YAML::Node node = required(key);
+  if (!node.IsSequence() || (size > 0 && node.size() != size))
+    throw error(key, size > 0 ? "expected a list of " + std::to_string(size) + " numbers"
+                              : "expected a list of numbers");
+  std::vector<double> values;
+  for (size_t i = 0; i < node.size(); ++i)
+    values.push_back(scalar_number(node[i], field(key) + "[" + std::to_string(i) + "]", range));
+  return values;
+}
+
+Eigen::Vector3d ConfigMap::vector3(const std::string& key, Range range) const {
+  std::vector<double> values = numbers(key, 3, range);
+  return {values[0], values[1], values[2]};
+}
+
+Eigen::MatrixXd ConfigMap::matrix(const std::string& key, int rows, int cols) const {
+  YAML::Node node = required(key);
+  if (!node.IsSequence() || static_cast<int>(node.size()) != rows)
+    throw error(key, "expected " + std::to_string(rows) + " rows of " + std::to_string(cols) +
+                         " numbers");
+  Eigen::MatrixXd matrix(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    const std::string row_field = field(key) + "[" + std::to_string(r) + "]";
+    if (!node[r].IsSequence() || static_cast<int>(node[r].size()) != cols)
+      throw InputError(*file_, line_of(node[r]), row_field,
+                       "expected a row of " + std::to_string(cols) + " numbers");
+    for (int c = 0; c < cols; ++c)
+      matrix(r, c) = scalar_number(node[r][c], row_field + "[" + std::to_string(c) + "]", {});
+  }
+  return matrix;
+}
+
+ConfigMap ConfigMap::map(const std::string& key) const {
+  YAML::Node node = required(key);
+  if (!node.IsMap()) throw error(key, "expected a mapping");
+  return ConfigMap(node, file_, field(key));
+}
+
+std::vector<ConfigMap> ConfigMap::map_list(const std::string& key) const {
+  YAML::Node node = required(key);
+  if (!node.IsSequence()) throw error(key, "expected a list");
+  std::vector<ConfigMap> items;
+  for (size_t i = 0; i < node.size(); ++i) {
+    const std::string item_field = field(key) + "[" + std::to_string(i) + "]";
+    if (!node[i].IsMap()) throw InputError(*file_, line_of(node[i]), item_field,
+                                           "expected a mapping");
+    items.push_back(ConfigMap(node[i], file_, item_field));
+  }
+  return items;
+}
+
+std::vector<std::string> ConfigMap::keys() const {
+  std::vector<std::string> names;
+  for (const auto& entry : node_) {
+    names.push_back(entry.first.as<std::string>());
+    used_.insert(names.back());
+  }
+  return names;
+}
+
+void ConfigMap::reject_unknown_keys() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (!used_.count(key))
+      throw InputError(*file_, line_of(entry.first), field(key), "unknown key");
+  }
+}
+
+}  // namespace handover

@@ -1,0 +1,191 @@
+#include "core/task.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/config.hpp"
+
+namespace handover {
+namespace {
+
+// Sample times are computed as k·Δt; this tolerance keeps a window from losing its first sample
+// to rounding.
+constexpr double kWindowTolerance_s = 1e-9;
+
+Trajectory read_trajectory(const ConfigMap& arm) {
+  std::vector<Waypoint> waypoints;
+  for (const ConfigMap& item : arm.map_list("waypoints")) {
+    Waypoint w;
+    w.time_s = item.number("time_s", kNonNegative);
+    w.position_m = item.vector3("position_m");
+    w.q3_rad = item.number_or("q3_rad", 0.0, {-2.8, 2.8});
+    item.reject_unknown_keys();
+    if (!waypoints.empty() && w.time_s <= waypoints.back().time_s)
+      throw item.error("time_s", "waypoint times must increase strictly");
+    waypoints.push_back(w);
+  }
+  if (waypoints.empty()) throw arm.error("waypoints", "at least one waypoint is needed");
+  arm.reject_unknown_keys();
+  return Trajectory(std::move(waypoints));
+}
+
+HandCommand read_command(const ConfigMap& map, const std::string& key, const std::string& text) {
+  auto command = parse_hand_command(text);
+  if (!command)
+    throw map.error(key, "unknown command '" + text + "'; expected one of " + hand_command_names());
+  return *command;
+}
+
+GraspMode read_mode(const ConfigMap& map, const std::string& key, const std::string& text) {
+  auto mode = parse_grasp_mode(text);
+  if (!mode)
+    throw map.error(key, "unknown mode '" + text + "'; expected one of " + grasp_mode_names());
+  return *mode;
+}
+
+// outcomes: {COMMAND: {from_mode: to_mode, ...}, ...}
+std::vector<std::array<int, 3>> read_outcomes(const ConfigMap& outcomes) {
+  std::vector<std::array<int, 3>> entries;
+  for (const std::string& command_name : outcomes.keys()) {
+    HandCommand command = read_command(outcomes, command_name, command_name);
+    ConfigMap row = outcomes.map(command_name);
+    for (const std::string& from_name : row.keys()) {
+      GraspMode from = read_mode(row, from_name, from_name);
+      GraspMode to = read_mode(row, from_name, row.text(from_name));
+      entries.push_back({static_cast<int>(command), static_cast<int>(from), static_cast<int>(to)});
+    }
+  }
+  return entries;
+}
+
+void apply_outcomes(OutcomeTable& table, const std::vector<std::array<int, 3>>& entries) {
+  for (const auto& [command, from, to] : entries)
+    table.set(static_cast<HandCommand>(command), static_cast<GraspMode>(from),
+              static_cast<GraspMode>(to));
+}
+
+void check_windows(const ConfigMap& where, const std::string& key,
+                   std::vector<CommandWindow>& windows) {
+  std::sort(windows.begin(), windows.end(),
+            [](const CommandWindow& a, const CommandWindow& b) { return a.start_s < b.start_s; });
+  for (size_t i = 1; i < windows.size(); ++i)
+    if (windows[i].start_s < windows[i - 1].start_s + windows[i - 1].duration_s)
+      throw where.error(key, "command windows overlap: " +
+                                 std::string(to_string(windows[i - 1].command)) + " and " +
+                                 std::string(to_string(windows[i].command)));
+}
+
+}  // namespace
+
+bool CommandWindow::contains(double time_s) const {
+  return time_s >= start_s - kWindowTolerance_s &&
+         time_s < start_s + duration_s - kWindowTolerance_s;
+}
+
+OutcomeTable::OutcomeTable() {
+  for (auto& row : table_)
+    for (int from = 0; from < kGraspModeCount; ++from) row[from] = static_cast<GraspMode>(from);
+}
+
+GraspMode OutcomeTable::after(HandCommand command, GraspMode from) const {
+  return table_[static_cast<int>(command)][static_cast<int>(from)];
+}
+
+void OutcomeTable::set(HandCommand command, GraspMode from, GraspMode to) {
+  table_[static_cast<int>(command)][static_cast<int>(from)] = to;
+}
+
+std::optional<HandCommand> Task::command_at(double time_s) const {
+  for (const CommandWindow& window : commands)
+    if (window.contains(time_s)) return window.command;
+  return std::nullopt;
+}
+
+std::vector<double> Task::breakpoints() const {
+  std::vector<double> times;
+  for (const Trajectory* arm : {&wam1, &wam2})
+    for (double t : arm->knot_times()) times.push_back(t);
+  for (const CommandWindow& window : commands) times.push_back(window.start_s);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  std::erase_if(times, [&](double t) { return t <= 0.0 || t >= duration_s; });
+  return times;
+}
+
+class TaskConfigReader {
+ public:
+  static TaskConfig read(const ConfigMap& root) {
+    TaskConfig config;
+    config.file_ = root.file();
+    Task& task = config.nominal_;
+    task.duration_s = root.number("duration_s", kPositive);
+    task.initial_mode = read_mode(root, "initial_mode", root.text_or("initial_mode", "empty"));
+    task.wam1 = read_trajectory(root.map("wam1"));
+    task.wam2 = read_trajectory(root.map("wam2"));
+    for (const ConfigMap& item : root.map_list("commands")) {
+      CommandWindow window;
+      window.command = read_command(item, "command", item.text("command"));
+      window.start_s = item.number("start_s", {0.0, task.duration_s});
+      window.duration_s = item.number("duration_s", kPositive);
+      item.reject_unknown_keys();
+      task.commands.push_back(window);
+    }
+    check_windows(root, "commands", task.commands);
+    apply_outcomes(task.outcomes, read_outcomes(root.map("outcomes")));
+
+    ConfigMap scenarios = root.map("scenarios");
+    for (const std::string& name : scenarios.keys()) {
+      ConfigMap item = scenarios.map(name);
+      TaskConfig::ScenarioChanges changes;
+      if (item.has("outcomes")) changes.outcomes = read_outcomes(item.map("outcomes"));
+      if (item.has("command_start_s")) {
+        ConfigMap starts = item.map("command_start_s");
+        for (const std::string& command_name : starts.keys()) {
+          HandCommand command = read_command(starts, command_name, command_name);
+          changes.command_start_s[static_cast<int>(command)] =
+              starts.number(command_name, {0.0, task.duration_s});
+        }
+      }
+      item.reject_unknown_keys();
+      config.scenarios_[name] = changes;
+      config.order_.push_back(name);
+      // Validate the scenario's windows now, not when a trial first asks for them.
+      std::vector<CommandWindow> windows = config.task(name).commands;
+      check_windows(item, "command_start_s", windows);
+    }
+    if (config.order_.empty()) throw root.error("scenarios", "at least one scenario is needed");
+    root.reject_unknown_keys();
+    return config;
+  }
+};
+
+TaskConfig TaskConfig::load(const std::string& path) {
+  return TaskConfigReader::read(ConfigMap::load_file(path));
+}
+
+TaskConfig TaskConfig::parse(const std::string& yaml_text, const std::string& name) {
+  return TaskConfigReader::read(ConfigMap::load_text(yaml_text, name));
+}
+
+Task TaskConfig::task(const std::string& scenario) const {
+  auto found = scenarios_.find(scenario);
+  if (found == scenarios_.end()) {
+    std::string known;
+    for (const std::string& name : order_) known += (known.empty() ? "" : ", ") + name;
+    throw InputError(file_, 0, "scenario", "unknown scenario '" + scenario + "'; known: " + known);
+  }
+  Task task = nominal_;
+  task.scenario = scenario;
+  apply_outcomes(task.outcomes, found->second.outcomes);
+  for (CommandWindow& window : task.commands) {
+    auto start = found->second.command_start_s.find(static_cast<int>(window.command));
+    if (start != found->second.command_start_s.end()) window.start_s = start->second;
+  }
+  std::sort(task.commands.begin(), task.commands.end(),
+            [](const CommandWindow& a, const CommandWindow& b) { return a.start_s < b.start_s; });
+  return task;
+}
+
+std::vector<std::string> TaskConfig::scenario_names() const { return order_; }
+
+}  // namespace handover

@@ -1,0 +1,70 @@
+#pragma once
+// The hand-over task (paper Sec. 5): both arms' set-point trajectories, the hand commands with
+// their windows, and per scenario what each command does to WAM2's grasp mode.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/modes.hpp"
+#include "core/trajectory.hpp"
+
+namespace handover {
+
+struct CommandWindow {
+  HandCommand command = HandCommand::WAM1_OPEN;
+  double start_s = 0.0;
+  double duration_s = 1.0;
+  bool contains(double time_s) const;
+};
+
+// The mode a command leaves WAM2 in, by the mode it found: (command, from) → to.
+class OutcomeTable {
+ public:
+  OutcomeTable();  // every command leaves every mode as it is
+  GraspMode after(HandCommand command, GraspMode from) const;
+  void set(HandCommand command, GraspMode from, GraspMode to);
+
+ private:
+  std::array<std::array<GraspMode, kGraspModeCount>, kHandCommandCount> table_;
+};
+
+struct Task {
+  std::string scenario;
+  Trajectory wam1{{Waypoint{}}};
+  Trajectory wam2{{Waypoint{}}};
+  std::vector<CommandWindow> commands;  // sorted by start time, windows disjoint
+  OutcomeTable outcomes;
+  GraspMode initial_mode = GraspMode::empty;
+  double duration_s = 60.0;
+
+  // The command whose window holds this time, if any.
+  std::optional<HandCommand> command_at(double time_s) const;
+  // Times where set points have knots or a command window opens, sorted, inside the run.
+  std::vector<double> breakpoints() const;
+};
+
+// A task file: the nominal task and named scenarios that alter outcomes or command times.
+class TaskConfig {
+ public:
+  static TaskConfig load(const std::string& path);
+  static TaskConfig parse(const std::string& yaml_text, const std::string& name);
+
+  // The task as the named scenario runs it; throws listing the known names otherwise.
+  Task task(const std::string& scenario) const;
+  std::vector<std::string> scenario_names() const;
+
+ private:
+  struct ScenarioChanges {
+    std::vector<std::array<int, 3>> outcomes;  // (command, from, to)
+    std::map<int, double> command_start_s;     // command → new window start
+  };
+  std::string file_;
+  Task nominal_;
+  std::map<std::string, ScenarioChanges> scenarios_;
+  std::vector<std::string> order_;
+  friend class TaskConfigReader;
+};
+
+}  // namespace handover

@@ -1,0 +1,1 @@
+# pha: filled in by later steps

@@ -1,0 +1,1 @@
+# plants: filled in by later steps

@@ -1,0 +1,1 @@
+# properties: filled in by later steps

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs the Debian packages that building, testing and plotting need (run as root).
+set -euo pipefail
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  cmake ninja-build g++ libeigen3-dev libsundials-dev libyaml-cpp-dev nlohmann-json3-dev \
+  libcli11-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev \
+  liborocos-kdl-dev libbullet-dev libbullet-extras-dev \
+  python3-matplotlib python3-numpy >/dev/null

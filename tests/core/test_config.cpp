@@ -1,0 +1,57 @@
+#include "core/config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace handover {
+namespace {
+
+std::string message_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ConfigMap, ReadsValidatedValues) {
+  ConfigMap map = ConfigMap::load_text("mass_kg: 2.5\nname: x\ngains: [1, 2, 3]\n", "t.yaml");
+  EXPECT_EQ(map.number("mass_kg", kPositive), 2.5);
+  EXPECT_EQ(map.text("name"), "x");
+  EXPECT_EQ(map.vector3("gains"), Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(map.number_or("absent", 4.0), 4.0);
+  EXPECT_NO_THROW(map.reject_unknown_keys());
+}
+
+TEST(ConfigMap, ErrorsNameFileLineAndField) {
+  ConfigMap map = ConfigMap::load_text("a: 1\nnested:\n  mass_kg: -2\n", "m.yaml");
+  EXPECT_EQ(message_of([&] { map.map("nested").number("mass_kg", kPositive); }),
+            "m.yaml:3: field 'nested.mass_kg': value -2 outside the allowed range [2.22507e-308, "
+            "inf]");
+  EXPECT_EQ(message_of([&] { map.number("b"); }), "m.yaml:1: field 'b': missing required field");
+}
+
+TEST(ConfigMap, RejectsUnknownKeysWithTheirLine) {
+  ConfigMap map = ConfigMap::load_text("a: 1\ntypo_key: 2\n", "u.yaml");
+  map.number("a");
+  EXPECT_EQ(message_of([&] { map.reject_unknown_keys(); }),
+            "u.yaml:2: field 'typo_key': unknown key");
+}
+
+TEST(ConfigMap, RejectsNonNumbersAndNaN) {
+  ConfigMap map = ConfigMap::load_text("a: abc\nb: .nan\nc: [1, 2]\n", "n.yaml");
+  EXPECT_EQ(message_of([&] { map.number("a"); }),
+            "n.yaml:1: field 'a': expected a number, found 'abc'");
+  EXPECT_EQ(message_of([&] { map.number("b"); }), "n.yaml:2: field 'b': expected a finite number");
+  EXPECT_EQ(message_of([&] { map.vector3("c"); }), "n.yaml:3: field 'c': expected a list of 3 numbers");
+}
+
+TEST(ConfigMap, MalformedYamlNamesTheLine) {
+  EXPECT_EQ(message_of([] { ConfigMap::load_text("a: [1, 2\nb: 3\n", "bad.yaml"); }).substr(0, 11),
+            "bad.yaml:2:");
+  EXPECT_EQ(message_of([] { ConfigMap::load_text("- 1\n- 2\n", "list.yaml"); }),
+            "list.yaml: expected a YAML mapping at the top level");
+}
+
+}  // namespace
+}  // namespace handover
