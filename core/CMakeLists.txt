@@ -3,6 +3,7 @@ add_library(handover_core
   config.cpp
   csv.cpp
   error.cpp
+  impedance_parameters.cpp
   modes.cpp
   random.cpp
   task.cpp

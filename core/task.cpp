@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/config.hpp"
 
@@ -101,15 +102,15 @@ std::optional<HandCommand> Task::command_at(double time_s) const {
   return std::nullopt;
 }
 
-std::vector<double> Task::breakpoints() const {
-  std::vector<double> times;
+double Task::next_breakpoint_after(double time_s) const {
+  double next = std::numeric_limits<double>::infinity();
+  auto consider = [&](double t) {
+    if (t > time_s && t < next) next = t;
+  };
   for (const Trajectory* arm : {&wam1, &wam2})
-    for (double t : arm->knot_times()) times.push_back(t);
-  for (const CommandWindow& window : commands) times.push_back(window.start_s);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-  std::erase_if(times, [&](double t) { return t <= 0.0 || t >= duration_s; });
-  return times;
+    for (const Waypoint& w : arm->waypoints()) consider(w.time_s);
+  for (const CommandWindow& window : commands) consider(window.start_s);
+  return next;
 }
 
 class TaskConfigReader {

@@ -41,8 +41,9 @@ struct Task {
 
   // The command whose window holds this time, if any.
   std::optional<HandCommand> command_at(double time_s) const;
-  // Times where set points have knots or a command window opens, sorted, inside the run.
-  std::vector<double> breakpoints() const;
+  // The first time after `time_s` where a set point has a knot or a command window opens
+  // (integrators stop there); +infinity if there is none.
+  double next_breakpoint_after(double time_s) const;
 };
 
 // A task file: the nominal task and named scenarios that alter outcomes or command times.

@@ -1,0 +1,120 @@
+#include "plants/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <stdexcept>
+
+namespace handover {
+namespace {
+
+int rhs_trampoline(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  const auto* system = static_cast<const OdeSystem*>(user);
+  system->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int jacobian_trampoline(realtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user,
+                        N_Vector, N_Vector, N_Vector) {
+  const auto* system = static_cast<const OdeSystem*>(user);
+  system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(jacobian));
+  return 0;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("CVODE ") + what + " failed (flag " +
+                                         std::to_string(flag) + ")");
+}
+
+}  // namespace
+
+bool OdeSystem::jacobian(double, const double*, double*) const { return false; }
+
+IntegratorOptions read_integrator_options(const ConfigMap& map) {
+  IntegratorOptions options;
+  const std::string method = map.text_or("method", "bdf");
+  if (method == "bdf") options.method = IntegratorOptions::Method::bdf;
+  else if (method == "adams") options.method = IntegratorOptions::Method::adams;
+  else throw map.error("method", "unknown method '" + method + "'; expected bdf or adams");
+  options.relative_tolerance = map.number_or("relative_tolerance", options.relative_tolerance,
+                                             {1e-14, 1e-2});
+  options.absolute_tolerance = map.number_or("absolute_tolerance", options.absolute_tolerance,
+                                             {1e-16, 1e-2});
+  options.max_step_s = map.number_or("max_step_s", options.max_step_s, kNonNegative);
+  options.max_steps = map.integer_or("max_steps", static_cast<int>(options.max_steps), {1, 1e9});
+  map.reject_unknown_keys();
+  return options;
+}
+
+struct CvodeIntegrator::Handles {
+  SUNContext context = nullptr;
+  N_Vector state = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+  ~Handles() {
+    if (memory) CVodeFree(&memory);
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    if (state) N_VDestroy(state);
+    if (context) SUNContext_Free(&context);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, int size,
+                                 const IntegratorOptions& options)
+    : handles_(std::make_unique<Handles>()) {
+  Handles& h = *handles_;
+  check(SUNContext_Create(nullptr, &h.context), "SUNContext_Create");
+  h.state = N_VNew_Serial(size, h.context);
+  N_VConst(0.0, h.state);
+  h.memory = CVodeCreate(options.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS,
+                         h.context);
+  if (!h.state || !h.memory) throw std::runtime_error("CVODE: out of memory");
+  check(CVodeInit(h.memory, rhs_trampoline, 0.0, h.state), "CVodeInit");
+  check(CVodeSetUserData(h.memory, const_cast<OdeSystem*>(&system)), "CVodeSetUserData");
+  check(CVodeSStolerances(h.memory, options.relative_tolerance, options.absolute_tolerance),
+        "CVodeSStolerances");
+  check(CVodeSetMaxNumSteps(h.memory, options.max_steps), "CVodeSetMaxNumSteps");
+  if (options.max_step_s > 0) check(CVodeSetMaxStep(h.memory, options.max_step_s), "CVodeSetMaxStep");
+  h.matrix = SUNDenseMatrix(size, size, h.context);
+  h.solver = SUNLinSol_Dense(h.state, h.matrix, h.context);
+  check(CVodeSetLinearSolver(h.memory, h.solver, h.matrix), "CVodeSetLinearSolver");
+  std::vector<double> probe_state(size, 0.0), probe_matrix(size * size, 0.0);
+  if (system.jacobian(0.0, probe_state.data(), probe_matrix.data()))
+    check(CVodeSetJacFn(h.memory, jacobian_trampoline), "CVodeSetJacFn");
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::reset(double time_s, const Eigen::VectorXd& state) {
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(handles_->state), state.size()) = state;
+  check(CVodeReInit(handles_->memory, time_s, handles_->state), "CVodeReInit");
+  time_s_ = time_s;
+  ++reinitialisations_;
+}
+
+void CvodeIntegrator::advance_to(double time_s) {
+  if (time_s <= time_s_) return;
+  check(CVodeSetStopTime(handles_->memory, time_s), "CVodeSetStopTime");
+  realtype reached = time_s_;
+  check(CVode(handles_->memory, time_s, handles_->state, &reached, CV_NORMAL), "CVode");
+  time_s_ = time_s;
+}
+
+Eigen::Map<const Eigen::VectorXd> CvodeIntegrator::state() const {
+  return {N_VGetArrayPointer(handles_->state), N_VGetLength(handles_->state)};
+}
+
+IntegratorStatistics CvodeIntegrator::statistics() const {
+  IntegratorStatistics stats;
+  CVodeGetNumSteps(handles_->memory, &stats.steps);
+  CVodeGetNumRhsEvals(handles_->memory, &stats.rhs_evaluations);
+  stats.reinitialisations = reinitialisations_;
+  return stats;
+}
+
+}  // namespace handover

@@ -1,0 +1,48 @@
+#include "plants/plant.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace handover {
+
+std::unique_ptr<PlantState> Plant::start(const Task& task,
+                                         const TrialConditions& conditions) const {
+  if (!(conditions.object_mass_kg >= 0.0) || !std::isfinite(conditions.object_mass_kg))
+    throw std::invalid_argument("object mass must be a finite number >= 0 kg");
+  auto state = do_start(task, conditions);
+  state->time_s = 0.0;
+  return state;
+}
+
+PlantSample Plant::advance(PlantState& state, const Task& task, double time_s) const {
+  if (!std::isfinite(time_s) || time_s <= state.time_s)
+    throw std::invalid_argument(name() + " plant: advance to " + std::to_string(time_s) +
+                                " s does not move forward from " + std::to_string(state.time_s));
+  do_advance(state, task, time_s);
+  state.time_s = time_s;
+  return do_sample(state, task);
+}
+
+PlantSample Plant::sample(PlantState& state, const Task& task) const {
+  return do_sample(state, task);
+}
+
+Trace simulate(const Plant& plant, const Task& task, const TrialConditions& conditions,
+               double sample_period_s) {
+  if (!(sample_period_s > 0.0)) throw std::invalid_argument("sample period must be positive");
+  Trace trace;
+  trace.extra_columns = plant.extra_columns();
+  auto state = plant.start(task, conditions);
+  const long steps = std::lround(std::floor(task.duration_s / sample_period_s + 1e-9));
+  trace.samples.reserve(steps + 1);
+  auto record = [&](PlantSample&& sample) {
+    trace.samples.push_back(sample.sample);
+    trace.extra_values.insert(trace.extra_values.end(), sample.extras.begin(), sample.extras.end());
+  };
+  record(plant.sample(*state, task));
+  // Times as k·Δt, never accumulated, so window membership is the same on every run.
+  for (long k = 1; k <= steps; ++k) record(plant.advance(*state, task, k * sample_period_s));
+  return trace;
+}
+
+}  // namespace handover

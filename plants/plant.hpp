@@ -1,0 +1,62 @@
+#pragma once
+// The one interface every plant implements (endpoint model, two-arm model, Bullet, replay, the
+// real WAM): advanced in time under both set points and the hand commands of a task, it emits
+// WAM2's observations and, where it knows it, the true grasp mode.
+//
+// As in Drake, a Plant is constant after construction and its per-trial values live in a
+// PlantState the caller owns, so one plant serves many Monte-Carlo trials at once.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/task.hpp"
+#include "core/trace.hpp"
+
+namespace handover {
+
+struct TrialConditions {
+  double object_mass_kg = 2.05;
+  uint64_t seed = 0;   // campaign seed
+  uint64_t trial = 0;  // trial index: the trial's streams derive from (seed, trial)
+};
+
+class PlantState {
+ public:
+  virtual ~PlantState() = default;
+  double time_s = 0.0;
+};
+
+struct PlantSample {
+  TraceSample sample;
+  std::vector<double> extras;  // values of Plant::extra_columns(), in order
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  // A trial's state at t = 0. The task is read on every advance, not copied: a task executive
+  // may change the plan ahead of the current time between advances.
+  std::unique_ptr<PlantState> start(const Task& task, const TrialConditions& conditions) const;
+  // Advances to `time_s` (> the state's time) and samples WAM2's sensors there.
+  PlantSample advance(PlantState& state, const Task& task, double time_s) const;
+  // The sample at the state's current time without advancing (the first row of a trace).
+  PlantSample sample(PlantState& state, const Task& task) const;
+
+  // Names of the extra numeric columns this plant records beside the standard trace.
+  virtual std::vector<std::string> extra_columns() const { return {}; }
+  virtual std::string name() const = 0;
+
+ private:
+  virtual std::unique_ptr<PlantState> do_start(const Task& task,
+                                               const TrialConditions& conditions) const = 0;
+  virtual void do_advance(PlantState& state, const Task& task, double time_s) const = 0;
+  virtual PlantSample do_sample(PlantState& state, const Task& task) const = 0;
+};
+
+// Runs a whole task on a plant with a fixed sample period, from 0 to the task's duration.
+Trace simulate(const Plant& plant, const Task& task, const TrialConditions& conditions,
+               double sample_period_s);
+
+}  // namespace handover

@@ -1,0 +1,3 @@
+handover_test(test_plants
+  SOURCES test_cvode_integrator.cpp test_plant.cpp endpoint/test_endpoint_plant.cpp
+  LIBRARIES handover::plants)

@@ -1,0 +1,198 @@
+#include "plants/endpoint/endpoint_plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "support/temp_dir.hpp"
+
+namespace handover {
+namespace {
+
+const std::string kConfigDir = HANDOVER_CONFIG_DIR;
+
+EndpointPlantConfig ideal_config() {
+  EndpointPlantConfig config = EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml");
+  config.effects.gravity_compensation_bias_sigma_N = 0.0;
+  config.effects.coulomb_friction_N = 0.0;
+  config.effects.encoder_offset_sigma_m = 0.0;
+  config.noise = {0.0, 0.0};
+  config.integrator.relative_tolerance = 1e-12;
+  config.integrator.absolute_tolerance = 1e-14;
+  return config;
+}
+
+// A task holding both set points still, with one command at t = 0 whose window is so short that
+// the mode switch happens at t = 0 to within 1e-9 s, while the arm is at rest.
+Task step_task(GraspMode from, HandCommand command, GraspMode to) {
+  Task task;
+  task.wam1 = Trajectory({{0.0, {0.50, 0.00, 0.40}, 0.0}});
+  task.wam2 = Trajectory({{0.0, {0.53, -0.02, 0.41}, 0.0}});
+  task.initial_mode = from;
+  task.commands = {{command, 0.0, 1e-9}};
+  task.outcomes.set(command, from, to);
+  task.duration_s = 10.0;
+  return task;
+}
+
+// Closed-form solution of m ẍ + d ẋ + k x = k x_eq, x(0) = x0, ẋ(0) = 0 (underdamped).
+double underdamped(double m, double d, double k, double x_eq, double x0, double t) {
+  const double omega = std::sqrt(k / m), zeta = d / (2.0 * std::sqrt(k * m));
+  const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
+  const double a = x0 - x_eq, b = zeta * omega * a / omega_d;
+  return x_eq + std::exp(-zeta * omega * t) * (a * std::cos(omega_d * t) + b * std::sin(omega_d * t));
+}
+
+struct ModeCase {
+  GraspMode from;
+  HandCommand command;
+  GraspMode to;
+};
+
+class EndpointClosedForm : public ::testing::TestWithParam<ModeCase> {};
+
+TEST_P(EndpointClosedForm, CvodeMatchesTheLinearOdeSolution) {
+  const ModeCase c = GetParam();
+  const EndpointPlant plant(ideal_config());
+  const Task task = step_task(c.from, c.command, c.to);
+  const double object_mass = 2.05;
+  const Trace trace = simulate(plant, task, {object_mass, 1, 0}, 0.1);
+  const ImpedanceParameters& p = plant.config().impedance;
+  const Eigen::Vector3d xd1 = task.wam1.sample(0).position_m, xd2 = task.wam2.sample(0).position_m;
+  const Eigen::Vector3d start = plant.equilibrium(c.from, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d end = plant.equilibrium(c.to, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
+  const double scale = (end - start).norm();
+  ASSERT_GT(scale, 1e-3);
+  double mass = p.wam2_mass_kg + (c.to != GraspMode::empty ? object_mass : 0.0) +
+                (c.to == GraspMode::both ? p.wam1_mass_kg : 0.0);
+  double worst = 0.0;
+  for (const TraceSample& s : trace.samples)
+    for (int i = 0; i < 3; ++i) {
+      double k = p.wam2_stiffness_N_per_m[i], d = p.wam2_damping_N_s_per_m[i];
+      if (c.to == GraspMode::both) {
+        k += p.wam1_stiffness_N_per_m[i];
+        d += p.wam1_damping_N_s_per_m[i];
+      }
+      worst = std::max(worst, std::abs(s.position_m[i] -
+                                       underdamped(mass, d, k, end[i], start[i], s.time_s)));
+    }
+  EXPECT_LE(worst / scale, 1e-8);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EachMode, EndpointClosedForm,
+    ::testing::Values(ModeCase{GraspMode::both, HandCommand::WAM2_OPEN, GraspMode::empty},
+                      ModeCase{GraspMode::empty, HandCommand::WAM2_CLOSE, GraspMode::WAM2},
+                      ModeCase{GraspMode::WAM2, HandCommand::WAM1_CLOSE, GraspMode::both}));
+
+TEST(EndpointPlant, SagInModeWam2IsWeightOverStiffness) {
+  const EndpointPlant plant(ideal_config());
+  Task task = step_task(GraspMode::empty, HandCommand::WAM2_CLOSE, GraspMode::WAM2);
+  task.duration_s = 20.0;
+  const Trace trace = simulate(plant, task, {1.175, 1, 0}, 0.1);
+  const TraceSample& last = trace.samples.back();
+  const double sag = 1.175 * 9.81 / 500.0;
+  EXPECT_NEAR(last.setpoint2_m.z() - last.position_m.z(), sag, 1e-6);
+  EXPECT_NEAR(last.position_m.x(), last.setpoint2_m.x(), 1e-6);
+}
+
+TEST(EndpointPlant, StateIsContinuousAcrossASwitch) {
+  EndpointPlantConfig config = ideal_config();
+  const EndpointPlant plant(config);
+  Task task = step_task(GraspMode::empty, HandCommand::WAM2_CLOSE, GraspMode::both);
+  task.commands = {{HandCommand::WAM2_CLOSE, 1.0, 0.02}};
+  task.wam2 = Trajectory({{0.0, {0.53, 0, 0.41}, 0}, {2.0, {0.63, 0, 0.41}, 0}});
+  const Trace trace = simulate(plant, task, {2.05, 3, 0}, 0.001);
+  // Across the switch, position moves by at most |v| Δt and velocity by at most |a| Δt.
+  for (size_t k = 1; k < trace.samples.size(); ++k) {
+    const TraceSample &a = trace.samples[k - 1], &b = trace.samples[k];
+    EXPECT_LE((b.position_m - a.position_m).norm(), 0.001 * 1.0) << b.time_s;
+    EXPECT_LE((b.velocity_m_per_s - a.velocity_m_per_s).norm(), 0.001 * 20.0) << b.time_s;
+  }
+  EXPECT_EQ(trace.samples.front().mode, GraspMode::empty);
+  EXPECT_EQ(trace.samples.back().mode, GraspMode::both);
+}
+
+class ShippedTask : public ::testing::Test {
+ protected:
+  TaskConfig task_config = TaskConfig::load(kConfigDir + "/task.yaml");
+  EndpointPlant plant{EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml")};
+};
+
+std::vector<GraspMode> collapsed_modes(const Trace& trace) {
+  std::vector<GraspMode> modes;
+  for (const TraceSample& s : trace.samples)
+    if (modes.empty() || modes.back() != *s.mode) modes.push_back(*s.mode);
+  return modes;
+}
+
+TEST_F(ShippedTask, EachScenarioHasItsTrueModeSequence) {
+  using enum GraspMode;
+  const std::map<std::string, std::vector<GraspMode>> expected = {
+      {"transfer", {empty, both, WAM2, empty}},
+      {"missed", {empty}},
+      {"stuck", {empty, both, empty}},
+      {"slipped", {empty, both, empty}}};
+  for (const auto& [scenario, modes] : expected) {
+    const Task task = task_config.task(scenario);
+    for (uint64_t trial = 0; trial < 5; ++trial) {
+      const Trace trace = simulate(plant, task, {1.175, 42, trial}, 0.1);
+      EXPECT_EQ(collapsed_modes(trace), modes) << scenario << " trial " << trial;
+      // Every change of the true mode falls inside a command window (or on the sample after it,
+      // when the outcome lands between the window's last sample and its end).
+      for (size_t k = 1; k < trace.samples.size(); ++k)
+        if (trace.samples[k].mode != trace.samples[k - 1].mode)
+          EXPECT_TRUE(trace.samples[k - 1].command.has_value() || trace.samples[k].command)
+              << scenario << " at " << trace.samples[k].time_s;
+    }
+  }
+}
+
+TEST_F(ShippedTask, OutcomeInstantsSpreadOverTheWindow) {
+  const Task task = task_config.task("transfer");
+  double earliest = 1e9, latest = -1e9;
+  for (uint64_t trial = 0; trial < 40; ++trial) {
+    const Trace trace = simulate(plant, task, {2.05, 5, trial}, 0.1);
+    for (const TraceSample& s : trace.samples)
+      if (s.mode == GraspMode::both) {
+        earliest = std::min(earliest, s.time_s);
+        latest = std::max(latest, s.time_s);
+        break;
+      }
+  }
+  // WAM2-CLOSE's window is [33.5, 34.5): first samples in both span most of it.
+  EXPECT_GE(earliest, 33.5);
+  EXPECT_LE(earliest, 33.8);
+  EXPECT_GE(latest, 34.2);
+  EXPECT_LE(latest, 34.5 + 1e-9);
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_F(ShippedTask, SameSeedGivesByteIdenticalTraceRegardlessOfOtherTrials) {
+  testing::TempDir dir;
+  const Task task = task_config.task("slipped");
+  write_trace(simulate(plant, task, {0.55, 7, 3}, 0.1), dir.file("alone.csv"));
+  for (uint64_t trial = 0; trial < 6; ++trial)
+    write_trace(simulate(plant, task, {0.55, 7, trial}, 0.1),
+                dir.file("batch" + std::to_string(trial) + ".csv"));
+  EXPECT_EQ(file_text(dir.file("alone.csv")), file_text(dir.file("batch3.csv")));
+  EXPECT_NE(file_text(dir.file("batch2.csv")), file_text(dir.file("batch3.csv")));
+}
+
+TEST_F(ShippedTask, SteadyStateErrorsAreAFewMillimetresToCentimetres) {
+  // MODEL.md: bias force, friction and encoder offset give errors of a few cm at most.
+  const Trace trace = simulate(plant, task_config.task("transfer"), {2.05, 9, 0}, 0.1);
+  for (const TraceSample& s : trace.samples)
+    EXPECT_LT((s.position_m - s.setpoint2_m).norm(), 0.08) << s.time_s;
+}
+
+}  // namespace
+}  // namespace handover
