@@ -132,6 +132,19 @@ std::vector<double> ConfigMap::numbers(const std::string& key, size_t size, Rang
   return values;
 }
 
+std::vector<std::string> ConfigMap::text_list(const std::string& key) const {
+  YAML::Node node = required(key);
+  if (!node.IsSequence()) throw error(key, "expected a list of names");
+  std::vector<std::string> values;
+  for (size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsScalar())
+      throw InputError(*file_, line_of(node[i]), field(key) + "[" + std::to_string(i) + "]",
+                       "expected a name");
+    values.push_back(node[i].Scalar());
+  }
+  return values;
+}
+
 Eigen::Vector3d ConfigMap::vector3(const std::string& key, Range range) const {
   std::vector<double> values = numbers(key, 3, range);
   return {values[0], values[1], values[2]};

@@ -39,6 +39,7 @@ class ConfigMap {
   std::string text(const std::string& key) const;
   std::string text_or(const std::string& key, const std::string& fallback) const;
   std::vector<double> numbers(const std::string& key, size_t size, Range range = {}) const;
+  std::vector<std::string> text_list(const std::string& key) const;
   Eigen::Vector3d vector3(const std::string& key, Range range = {}) const;
   // A list of rows, each a list of `cols` numbers.
   Eigen::MatrixXd matrix(const std::string& key, int rows, int cols) const;

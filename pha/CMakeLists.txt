@@ -1,1 +1,12 @@
-# pha: filled in by later steps
+add_library(handover_pha
+  discretisation.cpp
+  estimator.cpp
+  exact.cpp
+  kalman.cpp
+  kbest.cpp
+  model.cpp
+  scoring.cpp
+  trace_estimation.cpp
+)
+add_library(handover::pha ALIAS handover_pha)
+target_link_libraries(handover_pha PUBLIC handover::core nlohmann_json::nlohmann_json)

@@ -1,0 +1,139 @@
+#include "pha/estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "pha/exact.hpp"
+#include "pha/kbest.hpp"
+
+namespace handover {
+
+bool CommandClock::advance(int command) {
+  const bool new_run = command >= 0 && command != previous_;
+  step_in_run_ = new_run ? 0 : step_in_run_ + 1;
+  previous_ = command;
+  return new_run;
+}
+
+double CommandClock::hazard() const {
+  const int remaining = window_steps_ - step_in_run_;
+  return remaining <= 1 ? 1.0 : 1.0 / remaining;
+}
+
+double log_sum_exp(const double* values, size_t count) {
+  double largest = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < count; ++i) largest = std::max(largest, values[i]);
+  if (!std::isfinite(largest)) return largest;
+  double sum = 0.0;
+  for (size_t i = 0; i < count; ++i) sum += std::exp(values[i] - largest);
+  return largest + std::log(sum);
+}
+
+HybridEstimator::HybridEstimator(const DiscreteModel& model)
+    : model_(model), clock_(model.model.command_window_steps) {
+  const int n = model.model.state_size();
+  estimate_.mode_probabilities = Eigen::VectorXd::Zero(model.model.mode_count());
+  estimate_.state_mean = Eigen::VectorXd::Zero(n);
+  estimate_.state_covariance = Eigen::MatrixXd::Zero(n, n);
+  forcing_.resize(model.modes.size() * model.blocks.size());
+  deviation_ = Eigen::VectorXd::Zero(n);
+}
+
+void HybridEstimator::initialise(const Eigen::Ref<const Eigen::VectorXd>& observation) {
+  if (observation.size() != model_.model.observation_size())
+    throw std::invalid_argument("observation has the wrong size");
+  clock_.reset();
+  HybridGaussian gaussian;
+  double log_likelihood = 0.0;
+  for (size_t b = 0; b < model_.blocks.size(); ++b) {
+    const StateBlock& block = model_.blocks[b];
+    BlockGaussian& g = gaussian.blocks[b];
+    g.mean.resize(block.states.size());
+    for (size_t i = 0; i < block.states.size(); ++i)
+      g.mean[i] = model_.model.initial_state_mean[block.states[i]];
+    g.covariance = block.initial_covariance;
+    BlockVector y(block.observations.size());
+    for (size_t i = 0; i < block.observations.size(); ++i) y[i] = observation[block.observations[i]];
+    log_likelihood += kalman_update(g, y, block.C, block.R);
+  }
+  do_initialise(gaussian, log_likelihood);
+}
+
+void HybridEstimator::step(int command, const Eigen::Ref<const Eigen::VectorXd>& input,
+                           const Eigen::Ref<const Eigen::VectorXd>& observation) {
+  if (command >= static_cast<int>(model_.model.commands.size()))
+    throw std::invalid_argument("command index out of range");
+  const size_t blocks = model_.blocks.size();
+  for (size_t mode = 0; mode < model_.modes.size(); ++mode) {
+    const DiscreteMode& d = model_.modes[mode];
+    for (size_t b = 0; b < blocks; ++b) {
+      const StateBlock& block = model_.blocks[b];
+      BlockVector& f = forcing_[mode * blocks + b];
+      f.resize(block.states.size());
+      for (size_t i = 0; i < block.states.size(); ++i)
+        f[i] = d.cd[block.states[i]] + d.Bd.row(block.states[i]).dot(input);
+    }
+  }
+  for (size_t b = 0; b < blocks; ++b) {
+    const StateBlock& block = model_.blocks[b];
+    observation_[b].resize(block.observations.size());
+    for (size_t i = 0; i < block.observations.size(); ++i)
+      observation_[b][i] = observation[block.observations[i]];
+  }
+  do_step(command);
+}
+
+double HybridEstimator::propagate(HybridGaussian& gaussian, int mode) const {
+  const size_t blocks = model_.blocks.size();
+  double log_likelihood = 0.0;
+  for (size_t b = 0; b < blocks; ++b) {
+    const StateBlock& block = model_.blocks[b];
+    kalman_predict(gaussian.blocks[b], block.Ad[mode], forcing_[mode * blocks + b], block.Qd[mode]);
+    log_likelihood += kalman_update(gaussian.blocks[b], observation_[b], block.C, block.R);
+  }
+  return log_likelihood;
+}
+
+void HybridEstimator::summarise(const std::vector<Hypothesis>& hypotheses, double captured_mass) {
+  EstimateStep& e = estimate_;
+  e.mode_probabilities.setZero();
+  e.state_mean.setZero();
+  e.state_covariance.setZero();
+  for (const Hypothesis& h : hypotheses) {
+    const double w = std::exp(h.log_weight);
+    e.mode_probabilities[h.mode] += w;
+    for (size_t b = 0; b < model_.blocks.size(); ++b) {
+      const auto& states = model_.blocks[b].states;
+      for (size_t i = 0; i < states.size(); ++i) e.state_mean[states[i]] += w * h.gaussian.blocks[b].mean[i];
+    }
+  }
+  // Mixture covariance: Σ w (P + (m − m̄)(m − m̄)ᵀ), within blocks; the spread of means couples
+  // blocks too, so the cross terms are filled from the means.
+  for (const Hypothesis& h : hypotheses) {
+    const double w = std::exp(h.log_weight);
+    Eigen::VectorXd& deviation = deviation_;
+    for (size_t b = 0; b < model_.blocks.size(); ++b) {
+      const auto& states = model_.blocks[b].states;
+      for (size_t i = 0; i < states.size(); ++i) {
+        deviation[states[i]] = h.gaussian.blocks[b].mean[i] - e.state_mean[states[i]];
+        for (size_t j = 0; j < states.size(); ++j)
+          e.state_covariance(states[i], states[j]) += w * h.gaussian.blocks[b].covariance(i, j);
+      }
+    }
+    e.state_covariance.noalias() += w * deviation * deviation.transpose();
+  }
+  e.mode_probabilities.maxCoeff(&e.map_mode);
+  e.captured_mass = captured_mass;
+  e.hypotheses = static_cast<int>(hypotheses.size());
+}
+
+std::unique_ptr<HybridEstimator> make_estimator(const std::string& name, const DiscreteModel& model,
+                                                int k) {
+  if (name == "kbest") return std::make_unique<KBestEstimator>(model, k);
+  if (name == "exact") return std::make_unique<ExactEstimator>(model);
+  throw std::invalid_argument("unknown estimator '" + name + "'; known: kbest, exact");
+}
+
+}  // namespace handover

@@ -1,0 +1,97 @@
+#pragma once
+// The hybrid estimators behind one interface. Each reads only commands, inputs and
+// observations (never a plant), and differs from the others only in how it keeps hypotheses.
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pha/discretisation.hpp"
+#include "pha/kalman.hpp"
+
+namespace handover {
+
+// The continuous state of one hypothesis: a Gaussian per independent block.
+struct HybridGaussian {
+  std::array<BlockGaussian, kMaxBlocks> blocks;
+};
+
+// One mode trajectory: its current mode, log posterior weight, the probability that the current
+// command's outcome is still to come (carried inside the hypothesis, MODEL.md), and its Gaussian.
+struct Hypothesis {
+  int mode = 0;
+  double log_weight = 0.0;
+  double pending = 0.0;
+  HybridGaussian gaussian;
+};
+
+struct EstimateStep {
+  int map_mode = 0;                       // argmax of the mode marginals
+  Eigen::VectorXd mode_probabilities;     // marginal probability of each mode
+  Eigen::VectorXd state_mean;             // MMSE estimate of the continuous state
+  Eigen::MatrixXd state_covariance;       // its covariance (mixture, spread of means included)
+  double captured_mass = 1.0;  // share of all successors' weight the kept hypotheses hold
+  int hypotheses = 0;
+};
+
+// When a command's single outcome falls inside its window (MODEL.md): with N = the model's
+// window length in steps, the j-th step of a command's run (j = 0..N−1) takes the outcome
+// with hazard 1/(N − j), so that the outcome step is uniform over the window.
+class CommandClock {
+ public:
+  explicit CommandClock(int window_steps) : window_steps_(window_steps) {}
+  void reset() { previous_ = -1; step_in_run_ = 0; }
+  // Registers the command in force over the coming step (−1: none); true if a new run starts.
+  bool advance(int command);
+  double hazard() const;
+
+ private:
+  int window_steps_;
+  int previous_ = -1;
+  int step_in_run_ = 0;
+};
+
+class HybridEstimator {
+ public:
+  explicit HybridEstimator(const DiscreteModel& model);
+  virtual ~HybridEstimator() = default;
+
+  // Conditions the prior on the first observation.
+  void initialise(const Eigen::Ref<const Eigen::VectorXd>& observation);
+  // One step of Δt: `command` (model index, −1 for none) and `input` u held over the step,
+  // then the observation at its end.
+  void step(int command, const Eigen::Ref<const Eigen::VectorXd>& input,
+            const Eigen::Ref<const Eigen::VectorXd>& observation);
+  const EstimateStep& estimate() const { return estimate_; }
+  const DiscreteModel& model() const { return model_; }
+  virtual std::string name() const = 0;
+
+ protected:
+  // Predicts one hypothesis's Gaussian in `mode` with this step's forcing and conditions it on
+  // the observation; returns the log-likelihood.
+  double propagate(HybridGaussian& gaussian, int mode) const;
+  // Fills the estimate from hypotheses whose weights are normalised (they sum to 1).
+  void summarise(const std::vector<Hypothesis>& hypotheses, double captured_mass);
+
+  const DiscreteModel& model_;
+  CommandClock clock_;
+  EstimateStep estimate_;
+
+ private:
+  virtual void do_initialise(const HybridGaussian& gaussian, double log_likelihood) = 0;
+  virtual void do_step(int command) = 0;
+
+  std::vector<BlockVector> forcing_;        // per mode and block: Bd u + cd for this step
+  std::array<BlockVector, kMaxBlocks> observation_;
+  Eigen::VectorXd deviation_;  // scratch for summarise()
+};
+
+// log(Σ exp(values)) without overflow.
+double log_sum_exp(const double* values, size_t count);
+
+// Creates an estimator by name: "kbest" (k trajectories) or "exact".
+std::unique_ptr<HybridEstimator> make_estimator(const std::string& name, const DiscreteModel& model,
+                                                int k);
+
+}  // namespace handover

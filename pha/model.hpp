@@ -1,0 +1,56 @@
+#pragma once
+// A probabilistic hybrid automaton (paper Sec. 4.1): named modes, each with continuous-time
+// linear dynamics ẋ = A x + B u + c, one observation model y = C x + v, Gaussian process and
+// observation noise, and mode transitions guarded by discrete commands. Loaded and validated
+// once; constant afterwards (as MuJoCo's mjModel).
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace handover {
+
+struct ModeDynamics {
+  Eigen::MatrixXd A;  // n×n
+  Eigen::MatrixXd B;  // n×m
+  Eigen::VectorXd c;  // n
+};
+
+struct PhaModel {
+  std::vector<std::string> modes;
+  std::vector<std::string> commands;            // discrete commands the trace may carry
+  std::vector<std::string> state_names;         // n
+  std::vector<std::string> input_columns;       // m trace columns, zero-order held per step
+  std::vector<std::string> observation_columns; // p trace columns
+  std::vector<ModeDynamics> dynamics;           // one per mode
+  Eigen::MatrixXd C;                            // p×n
+  Eigen::MatrixXd process_noise_density;        // n×n, continuous-time spectral density Q_c
+  Eigen::MatrixXd observation_noise;            // p×p, R
+  // transitions[c](from, to): the outcome distribution of command c, applied once per command
+  // at a step unknown inside its window of `command_window_steps` steps (MODEL.md).
+  std::vector<Eigen::MatrixXd> transitions;
+  // Per-step Markov matrix on steps without a command (identity: modes stay).
+  Eigen::MatrixXd no_command_transition;
+  int command_window_steps = 10;
+  Eigen::VectorXd initial_mode_probabilities;
+  // Prior of the continuous state before the first observation: mean and covariance.
+  Eigen::VectorXd initial_state_mean;
+  Eigen::MatrixXd initial_state_covariance;
+  double step_s = 0.1;
+
+  int mode_count() const { return static_cast<int>(modes.size()); }
+  int state_size() const { return static_cast<int>(state_names.size()); }
+  int input_size() const { return static_cast<int>(input_columns.size()); }
+  int observation_size() const { return static_cast<int>(observation_columns.size()); }
+  int mode_index(const std::string& name) const;     // -1 if unknown
+  int command_index(const std::string& name) const;  // -1 if unknown
+
+  // Loads a model file. `object_mass_kg`, when given, overrides the impedance model's object
+  // mass (the estimator, like the paper's, knows the object it is handed).
+  static PhaModel load(const std::string& path, std::optional<double> object_mass_kg = {});
+  static PhaModel read(const ConfigMap& root, std::optional<double> object_mass_kg = {});
+};
+
+}  // namespace handover

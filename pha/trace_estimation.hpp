@@ -1,0 +1,40 @@
+#pragma once
+// Running an estimator over a recorded trace: the model names the trace columns it reads
+// (inputs, observations), the trace's hand commands and true modes are matched by name.
+#include <string>
+#include <vector>
+
+#include "core/trace.hpp"
+#include "pha/estimator.hpp"
+
+namespace handover {
+
+struct EstimatorInputs {
+  std::vector<double> times_s;
+  std::vector<int> commands;       // model command index per sample, −1 for none
+  Eigen::MatrixXd inputs;          // m × samples
+  Eigen::MatrixXd observations;    // p × samples
+  std::vector<int> true_modes;     // model mode index per sample, −1 where unknown
+};
+
+// Reads what the model needs from the trace; throws InputError naming the trace file and the
+// missing column, command or mode.
+EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std::string& trace_file);
+
+struct EstimateRow {
+  double time_s = 0.0;
+  int map_mode = 0;
+  Eigen::VectorXd mode_probabilities;
+  Eigen::VectorXd state_mean;
+  double captured_mass = 1.0;
+};
+
+// Initialises on the first sample, then steps once per later sample, the command of the step's
+// first sample and the mean of its two inputs held over the step.
+std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& inputs);
+
+// est.csv: time,map_mode,p_<mode>...,<state names>...,captured_mass (written atomically).
+void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows,
+                     const std::string& path);
+
+}  // namespace handover

@@ -1,0 +1,1 @@
+#include "properties/fig14.hpp"

@@ -1,0 +1,89 @@
+// handover estimate: WAM2's grasp mode estimated over a recorded trace, scored against the
+// trace's true mode where it has one.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "core/atomic_file.hpp"
+#include "pha/scoring.hpp"
+#include "tools/commands.hpp"
+#include "tools/config_paths.hpp"
+
+namespace handover::cli {
+namespace {
+
+struct EstimateOptions {
+  std::string trace;
+  std::string output;
+  std::string model = shipped_config("pha_model.yaml");
+  std::optional<double> mass_kg;
+  int k = 20;
+  std::string estimator = "kbest";
+  std::string summary;
+};
+
+void print_score(const EstimateScore& score, const PhaModel& model) {
+  std::cout << std::fixed << std::setprecision(2) << "MAP mode differs from the true mode at "
+            << score.map_errors << " of " << score.scored_steps << " steps ("
+            << score.map_error_percent << " %).\nConfusion (rows: true mode, columns: MAP mode):\n"
+            << std::setw(8) << "";
+  for (const std::string& m : model.modes) std::cout << std::setw(8) << m;
+  std::cout << '\n';
+  for (int t = 0; t < model.mode_count(); ++t) {
+    std::cout << std::setw(8) << model.modes[t];
+    for (int m = 0; m < model.mode_count(); ++m) std::cout << std::setw(8) << score.confusion(t, m);
+    std::cout << '\n';
+  }
+  for (const TransitionDelay& d : score.delays) {
+    std::cout << "True " << model.modes[d.from] << " → " << model.modes[d.to] << " at " << d.time_s
+              << " s: ";
+    if (d.delay_s) std::cout << "detected after " << *d.delay_s << " s\n";
+    else std::cout << "not detected\n";
+  }
+}
+
+}  // namespace
+
+void add_estimate_command(CLI::App& app) {
+  auto options = std::make_shared<EstimateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "estimate", "Estimate WAM2's grasp mode over a trace; score it against the true mode");
+  command->add_option("trace", options->trace, "Trace CSV (the simulate output or a recording)")
+      ->required();
+  command->add_option("-o,--output", options->output, "Estimates CSV to write")->required();
+  command->add_option("--model", options->model, "PHA model YAML")->capture_default_str();
+  command->add_option("--mass", options->mass_kg,
+                      "Object mass in kg known to the estimator (overrides the model's)")
+      ->check(CLI::Range(0.0, 100.0));
+  command->add_option("--k", options->k, "Mode trajectories kept by k-best")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--estimator", options->estimator, "Estimator: kbest, exact")
+      ->capture_default_str();
+  command->add_option("--summary", options->summary, "Also write the score as JSON here");
+  command->callback([options] {
+    const PhaModel model = PhaModel::load(options->model, options->mass_kg);
+    const DiscreteModel discrete = discretise(model);
+    const Trace trace = read_trace(options->trace);
+    const EstimatorInputs inputs = bind_trace(model, trace, options->trace);
+    auto estimator = make_estimator(options->estimator, discrete, options->k);
+    const std::vector<EstimateRow> rows = estimate_trace(*estimator, inputs);
+    write_estimates(model, rows, options->output);
+    std::cout << "Estimated " << rows.size() << " steps with " << estimator->name()
+              << (options->estimator == "kbest" ? " (k = " + std::to_string(options->k) + ")" : "")
+              << "; estimates written to " << options->output << ".\n";
+    if (!trace.has_true_mode()) {
+      std::cout << "The trace has no true mode column; nothing to score.\n";
+      return;
+    }
+    const EstimateScore score = score_estimates(rows, inputs.true_modes, model.mode_count());
+    print_score(score, model);
+    if (!options->summary.empty()) {
+      AtomicFile file(options->summary);
+      file.stream() << to_json(score, model.modes).dump(2) << '\n';
+      file.commit();
+    }
+  });
+}
+
+}  // namespace handover::cli

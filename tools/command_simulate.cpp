@@ -1,0 +1,81 @@
+// handover simulate: one run of the hand-over task on a plant, written as a trace.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "core/task.hpp"
+#include "tools/commands.hpp"
+#include "tools/config_paths.hpp"
+
+namespace handover::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario = "transfer";
+  double mass_kg = 2.05;
+  uint64_t seed = 1;
+  uint64_t trial = 0;
+  std::string plant = "endpoint";
+  std::string config;
+  std::string task = shipped_config("task.yaml");
+  std::string output;
+};
+
+std::string summary_of(const Trace& trace, const SimulateOptions& o, const std::string& plant) {
+  std::ostringstream text;
+  text.precision(3);
+  double worst_error = 0.0, worst_time = 0.0;
+  std::string modes;
+  for (size_t k = 0; k < trace.samples.size(); ++k) {
+    const TraceSample& s = trace.samples[k];
+    const double error = (s.position_m - s.setpoint2_m).norm();
+    if (error > worst_error) worst_error = error, worst_time = s.time_s;
+    if (s.mode && (k == 0 || trace.samples[k - 1].mode != s.mode)) {
+      std::ostringstream change;
+      change.precision(4);
+      change << (k == 0 ? "" : " → ") << to_string(*s.mode) << (k == 0 ? "" : " at ") ;
+      if (k > 0) change << s.time_s << " s";
+      modes += change.str();
+    }
+  }
+  text << "Simulated scenario '" << o.scenario << "' on the " << plant << " plant with a "
+       << o.mass_kg << " kg object (seed " << o.seed << ", trial " << o.trial << "): "
+       << trace.samples.size() << " samples over " << trace.samples.back().time_s
+       << " s. True grasp mode: " << modes << ". WAM2's largest distance from its set point was "
+       << worst_error * 100.0 << " cm (at " << worst_time
+       << " s). Trace written to " << o.output << ".";
+  return text.str();
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "Run the hand-over task once on a plant and write its trace (CSV)");
+  command->add_option("--scenario", options->scenario,
+                      "Scenario from the task file: transfer, missed, stuck, slipped")
+      ->capture_default_str();
+  command->add_option("--mass", options->mass_kg, "Object mass in kg")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Seed of the run's random streams")->capture_default_str();
+  command->add_option("--trial", options->trial, "Trial index: the streams derive from (seed, trial)")
+      ->capture_default_str();
+  command->add_option("--plant", options->plant, "Plant: endpoint")->capture_default_str();
+  command->add_option("--config", options->config,
+                      "Plant config YAML (default: the shipped configs/plant_<plant>.yaml)");
+  command->add_option("--task", options->task, "Task and scenarios YAML")->capture_default_str();
+  command->add_option("-o,--output", options->output, "Trace CSV to write")->required();
+  command->callback([options] {
+    const Task task = TaskConfig::load(options->task).task(options->scenario);
+    const PlantChoice choice = make_plant(options->plant, options->config);
+    const Trace trace = simulate(*choice.plant, task,
+                                 {options->mass_kg, options->seed, options->trial},
+                                 choice.sample_period_s);
+    write_trace(trace, options->output);
+    std::cout << summary_of(trace, *options, choice.plant->name()) << '\n';
+  });
+}
+
+}  // namespace handover::cli

@@ -1,0 +1,10 @@
+#pragma once
+// The subcommands of the handover CLI: each adds itself to the app and runs in its callback.
+#include <CLI/CLI.hpp>
+
+namespace handover::cli {
+
+void add_simulate_command(CLI::App& app);
+void add_estimate_command(CLI::App& app);
+
+}  // namespace handover::cli

@@ -1,0 +1,25 @@
+#include "tools/config_paths.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "plants/endpoint/endpoint_plant.hpp"
+
+namespace handover::cli {
+
+std::string shipped_config(const std::string& file_name) {
+  const char* directory = std::getenv("HANDOVER_CONFIG_DIR");
+  return std::string(directory ? directory : HANDOVER_CONFIG_DIR) + "/" + file_name;
+}
+
+PlantChoice make_plant(const std::string& name, const std::string& config_path) {
+  if (name == "endpoint") {
+    auto config = EndpointPlantConfig::load(config_path.empty() ? shipped_config("plant_endpoint.yaml")
+                                                                : config_path);
+    const double period = config.sample_period_s;
+    return {std::make_unique<EndpointPlant>(std::move(config)), period};
+  }
+  throw std::invalid_argument("unknown plant '" + name + "'; known: endpoint");
+}
+
+}  // namespace handover::cli
