@@ -1,1 +1,12 @@
-# properties: filled in by later steps
+# Boost.Math is header-only (Debian package libboost-dev); only the .cpp files use it.
+find_package(Boost 1.74 REQUIRED)
+
+add_library(handover_properties
+  sequential_test.cpp
+  statistics.cpp
+)
+add_library(handover::properties ALIAS handover_properties)
+target_include_directories(handover_properties PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(handover_properties
+  PUBLIC handover::core TBB::tbb nlohmann_json::nlohmann_json
+  PRIVATE Boost::headers)

@@ -1,0 +1,42 @@
+#pragma once
+// Confidence intervals and sample-size plans for Monte-Carlo estimates of a property's
+// satisfaction probability p (successes k out of n independent trials), and a confidence
+// interval for a mean (the mean-of-percentages plots).
+#include <cstdint>
+#include <vector>
+
+namespace handover {
+
+struct ProbabilityInterval {
+  double lower = 0.0;
+  double upper = 1.0;
+  double half_width() const { return 0.5 * (upper - lower); }
+};
+
+// Clopper-Pearson "exact" two-sided interval: coverage is at least `confidence` for every p.
+// With α = 1 - confidence, lower = B⁻¹(α/2; k, n-k+1), upper = B⁻¹(1-α/2; k+1, n-k), where B⁻¹
+// is the inverse regularised incomplete beta function; lower = 0 at k = 0, upper = 1 at k = n.
+ProbabilityInterval clopper_pearson_interval(uint64_t successes, uint64_t trials,
+                                             double confidence);
+
+// Wilson score interval: shorter than Clopper-Pearson, coverage close to nominal on average.
+ProbabilityInterval wilson_interval(uint64_t successes, uint64_t trials, double confidence);
+
+struct MeanInterval {
+  double mean = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+// mean ± t(1-α/2; n-1)·s/√n with the Student t quantile; needs at least two values.
+MeanInterval mean_confidence_interval(const std::vector<double>& values, double confidence);
+
+// Trials so that P(|p̂ - p| > ε) ≤ δ for every p, by Chernoff-Hoeffding:
+// n = ⌈ln(2/δ) / (2ε²)⌉ with δ = 1 - confidence.
+uint64_t hoeffding_sample_size(double half_width, double confidence);
+
+// Smallest n whose Clopper-Pearson interval at the worst case k = ⌊n/2⌋ has half-width ≤ ε.
+// Smaller than the Hoeffding n (≈ z²/(4ε²) instead of ln(2/δ)/(2ε²)).
+uint64_t clopper_pearson_sample_size(double half_width, double confidence);
+
+}  // namespace handover

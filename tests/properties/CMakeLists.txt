@@ -1,0 +1,3 @@
+handover_test(test_properties_statistics
+  SOURCES test_sequential_test.cpp test_statistics.cpp
+  LIBRARIES handover::properties)
