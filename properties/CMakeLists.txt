@@ -2,8 +2,11 @@
 find_package(Boost 1.74 REQUIRED)
 
 add_library(handover_properties
+  campaign_runner.cpp
+  progress_reporter.cpp
   sequential_test.cpp
   statistics.cpp
+  trial_log.cpp
 )
 add_library(handover::properties ALIAS handover_properties)
 target_include_directories(handover_properties PUBLIC ${PROJECT_SOURCE_DIR})
