@@ -5,6 +5,7 @@ add_library(handover_properties
   campaign_runner.cpp
   progress_reporter.cpp
   sequential_test.cpp
+  shrink.cpp
   statistics.cpp
   trial_log.cpp
 )
