@@ -15,3 +15,5 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(plants)
+add_subdirectory(pha)
+add_subdirectory(properties)

@@ -1,6 +1,7 @@
 add_executable(handover
   main.cpp
   command_estimate.cpp
+  command_fig14.cpp
   command_simulate.cpp
   config_paths.cpp
 )

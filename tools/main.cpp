@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   handover::cli::add_simulate_command(app);
   handover::cli::add_estimate_command(app);
+  handover::cli::add_fig14_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

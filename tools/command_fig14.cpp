@@ -1,0 +1,62 @@
+// handover fig14: the paper's Fig. 14 (MAP error percentage against object mass, per scenario)
+// from seeded trials on a plant, in parallel, with confidence intervals.
+#include <iostream>
+
+#include "core/atomic_file.hpp"
+#include "properties/fig14.hpp"
+#include "tools/commands.hpp"
+#include "tools/config_paths.hpp"
+
+namespace handover::cli {
+
+void add_fig14_command(CLI::App& app) {
+  auto options = std::make_shared<Fig14Options>();
+  auto output = std::make_shared<std::string>();
+  auto plant_name = std::make_shared<std::string>("endpoint");
+  auto plant_config = std::make_shared<std::string>();
+  auto task_path = std::make_shared<std::string>(shipped_config("task.yaml"));
+  auto model_path = std::make_shared<std::string>(shipped_config("pha_model.yaml"));
+  CLI::App* command = app.add_subcommand(
+      "fig14", "Reproduce Fig. 14: MAP error percentage per scenario and object mass");
+  command->add_option("--trials", options->trials, "Trials per scenario and mass")
+      ->check(CLI::Range(2, 10000000))
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "Campaign seed")->capture_default_str();
+  command->add_option("--scenarios", options->scenarios, "Scenarios")->capture_default_str();
+  command->add_option("--masses", options->masses_kg, "Object masses in kg")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  command->add_option("--estimator", options->estimator, "Estimator: kbest, exact")
+      ->capture_default_str();
+  command->add_option("--k", options->k, "Mode trajectories kept by k-best")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--threads", options->threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  command->add_option("--plant", *plant_name, "Plant: endpoint")->capture_default_str();
+  command->add_option("--config", *plant_config, "Plant config YAML");
+  command->add_option("--task", *task_path, "Task and scenarios YAML")->capture_default_str();
+  command->add_option("--model", *model_path, "PHA model YAML")->capture_default_str();
+  command->add_option("-o,--output", *output, "JSON file for the table and per-trial values")
+      ->required();
+  command->callback([=] {
+    const TaskConfig tasks = TaskConfig::load(*task_path);
+    const PlantChoice choice = make_plant(*plant_name, *plant_config);
+    const Fig14Summary summary =
+        run_fig14(*choice.plant, choice.sample_period_s, tasks, *model_path, *options);
+    AtomicFile file(*output);
+    nlohmann::json json = summary.to_json(*options);
+    json["plant"] = *plant_name;
+    file.stream() << json.dump(2) << '\n';
+    file.commit();
+    std::cout << "Fig. 14 on the " << *plant_name << " plant, " << options->trials
+              << " trials per cell, " << options->estimator << " (k = " << options->k
+              << "): mean % of steps with MAP mode != true mode ["
+              << options->confidence * 100 << " % interval]\n"
+              << summary.table() << "Wall time " << summary.wall_time_s << " s; written to "
+              << *output << ".\n";
+  });
+}
+
+}  // namespace handover::cli
