@@ -10,7 +10,6 @@ add_library(handover_properties
   trial_log.cpp
 )
 add_library(handover::properties ALIAS handover_properties)
-target_include_directories(handover_properties PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(handover_properties
   PUBLIC handover::core TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE Boost::headers)

@@ -53,8 +53,11 @@ void ProgressReporter::report(const CampaignProgress& progress) {
 }
 
 void ProgressReporter::finish(const CampaignProgress& progress) {
+  // A sequential test can stop before its budget: the trials done are then the whole run.
+  CampaignProgress final_progress = progress;
+  final_progress.total = progress.done;
   if (terminal_) stream_ << '\r';
-  stream_ << format_progress(progress) << (terminal_ ? "    \n" : "\n") << std::flush;
+  stream_ << format_progress(final_progress) << (terminal_ ? "    \n" : "\n") << std::flush;
 }
 
 }  // namespace handover

@@ -26,7 +26,7 @@ class ProgressReporter {
 
   // Prints unless the previous print was less than the interval ago (by progress.elapsed_s).
   void report(const CampaignProgress& progress);
-  // Always prints, and ends the line a terminal was rewriting.
+  // Always prints, with the trials done as the total, and ends the line a terminal was rewriting.
   void finish(const CampaignProgress& progress);
 
  private:

@@ -42,7 +42,7 @@ TEST(ProgressReporter, TerminalRewritesOneLineAndEndsIt) {
   std::ostringstream stream;
   ProgressReporter reporter(stream, true);
   reporter.report({.done = 1, .total = 2, .failures = 1, .run_now = 0, .elapsed_s = 0.0});
-  reporter.finish({.done = 2, .total = 2, .failures = 1, .run_now = 0, .elapsed_s = 0.1});
+  reporter.finish({.done = 2, .total = 5, .failures = 1, .run_now = 0, .elapsed_s = 0.1});
   EXPECT_EQ(stream.str(), "\r1/2 trials, 1 failing    \r2/2 trials, 1 failing    \n");
 }
 
