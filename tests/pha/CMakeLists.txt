@@ -1,1 +1,3 @@
-handover_test(test_pha SOURCES test_model.cpp LIBRARIES handover::pha handover::plants)
+handover_test(test_pha
+  SOURCES test_model.cpp test_discretisation.cpp test_kalman.cpp test_kbest.cpp test_scoring.cpp
+  LIBRARIES handover::pha handover::plants)
