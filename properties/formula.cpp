@@ -47,8 +47,8 @@ bool is_word(char c) { return is_word_start(c) || std::isdigit(static_cast<unsig
 bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
 constexpr std::array<std::string_view, 12> kKeywords = {
-    "true",    "false",  "not",        "and",          "or",   "implies",
-    "always",  "until",  "eventually", "historically", "once", "abs"};
+    "true",   "false", "not",        "and",          "or",   "implies",
+    "always", "until", "eventually", "historically", "once", "abs"};
 
 bool is_keyword(std::string_view word) {
   for (std::string_view keyword : kKeywords)
@@ -71,7 +71,7 @@ std::vector<Token> tokenize(std::string_view text) {
     const char c = text[i];
     const bool after_equality = !tokens.empty() && (tokens.back().kind == TokenKind::equal ||
                                                     tokens.back().kind == TokenKind::not_equal);
-    if (after_equality && (is_word(c))) {
+    if (after_equality && is_word_start(c)) {
       while (i < text.size() && (is_word(text[i]) || text[i] == '-')) ++i;
       token.kind = TokenKind::category;
     } else if (is_word_start(c)) {
@@ -98,15 +98,33 @@ std::vector<Token> tokenize(std::string_view text) {
       const char next = i + 1 < text.size() ? text[i + 1] : '\0';
       i += 1;
       switch (c) {
-        case '(': token.kind = TokenKind::left_parenthesis; break;
-        case ')': token.kind = TokenKind::right_parenthesis; break;
-        case '[': token.kind = TokenKind::left_bracket; break;
-        case ']': token.kind = TokenKind::right_bracket; break;
-        case ',': token.kind = TokenKind::comma; break;
-        case '+': token.kind = TokenKind::plus; break;
-        case '-': token.kind = TokenKind::minus; break;
-        case '*': token.kind = TokenKind::star; break;
-        case '/': token.kind = TokenKind::slash; break;
+        case '(':
+          token.kind = TokenKind::left_parenthesis;
+          break;
+        case ')':
+          token.kind = TokenKind::right_parenthesis;
+          break;
+        case '[':
+          token.kind = TokenKind::left_bracket;
+          break;
+        case ']':
+          token.kind = TokenKind::right_bracket;
+          break;
+        case ',':
+          token.kind = TokenKind::comma;
+          break;
+        case '+':
+          token.kind = TokenKind::plus;
+          break;
+        case '-':
+          token.kind = TokenKind::minus;
+          break;
+        case '*':
+          token.kind = TokenKind::star;
+          break;
+        case '/':
+          token.kind = TokenKind::slash;
+          break;
         case '<':
           token.kind = next == '=' ? TokenKind::less_equal : TokenKind::less;
           if (next == '=') ++i;
@@ -126,8 +144,7 @@ std::vector<Token> tokenize(std::string_view text) {
           ++i;
           break;
         default:
-          throw FormulaError(token.position,
-                             "unexpected character '" + std::string(1, c) + "'");
+          throw FormulaError(token.position, "unexpected character '" + std::string(1, c) + "'");
       }
     }
     token.text = text.substr(start, i - start);
@@ -141,8 +158,8 @@ std::string describe(const Token& token) {
 }
 
 bool is_comparison(TokenKind kind) {
-  return kind == TokenKind::less || kind == TokenKind::less_equal ||
-         kind == TokenKind::greater || kind == TokenKind::greater_equal;
+  return kind == TokenKind::less || kind == TokenKind::less_equal || kind == TokenKind::greater ||
+         kind == TokenKind::greater_equal;
 }
 
 bool is_arithmetic(TokenKind kind) {
@@ -168,9 +185,9 @@ class Parser {
    public:
     explicit Nesting(Parser& parser) : parser_(parser) {
       if (++parser_.depth_ > kMaximumNesting)
-        throw FormulaError(parser_.peek().position,
-                           "formula nests deeper than " + std::to_string(kMaximumNesting) +
-                               " levels");
+        throw FormulaError(
+            parser_.peek().position,
+            "formula nests deeper than " + std::to_string(kMaximumNesting) + " levels");
     }
     ~Nesting() { --parser_.depth_; }
     Nesting(const Nesting&) = delete;
@@ -329,10 +346,10 @@ class Parser {
     node.kind = equality.kind == TokenKind::equal ? NodeKind::mode_equal : NodeKind::mode_not_equal;
     node.name = signal.text;
     node.position = signal.position;
-    const Token category = expect(
-        TokenKind::category, "expected a category name after " + describe(equality) +
-                                 " (numbers cannot be compared for equality; use abs(a - b) < "
-                                 "tolerance)");
+    const Token category = expect(TokenKind::category,
+                                  "expected a category name after " + describe(equality) +
+                                      " (numbers cannot be compared for equality; use abs(a - b) < "
+                                      "tolerance)");
     node.category = category.text;
     node.category_position = category.position;
     return add(std::move(node));
@@ -357,8 +374,8 @@ class Parser {
     while (peek().kind == TokenKind::plus || peek().kind == TokenKind::minus) {
       const Token op = take();
       const int right = parse_term();
-      left = add(op.kind == TokenKind::plus ? NodeKind::add : NodeKind::subtract, op.position,
-                 left, right);
+      left = add(op.kind == TokenKind::plus ? NodeKind::add : NodeKind::subtract, op.position, left,
+                 right);
     }
     return left;
   }
@@ -419,24 +436,42 @@ class Parser {
 
 std::string_view operator_text(NodeKind kind) {
   switch (kind) {
-    case NodeKind::add: return " + ";
-    case NodeKind::subtract: return " - ";
-    case NodeKind::multiply: return " * ";
-    case NodeKind::divide: return " / ";
-    case NodeKind::less: return " < ";
-    case NodeKind::less_equal: return " <= ";
-    case NodeKind::greater: return " > ";
-    case NodeKind::greater_equal: return " >= ";
-    case NodeKind::mode_equal: return " == ";
-    case NodeKind::mode_not_equal: return " != ";
-    case NodeKind::conjunction: return " and ";
-    case NodeKind::disjunction: return " or ";
-    case NodeKind::implication: return " implies ";
-    case NodeKind::always: return "always";
-    case NodeKind::eventually: return "eventually";
-    case NodeKind::historically: return "historically";
-    case NodeKind::once: return "once";
-    default: return "";
+    case NodeKind::add:
+      return " + ";
+    case NodeKind::subtract:
+      return " - ";
+    case NodeKind::multiply:
+      return " * ";
+    case NodeKind::divide:
+      return " / ";
+    case NodeKind::less:
+      return " < ";
+    case NodeKind::less_equal:
+      return " <= ";
+    case NodeKind::greater:
+      return " > ";
+    case NodeKind::greater_equal:
+      return " >= ";
+    case NodeKind::mode_equal:
+      return " == ";
+    case NodeKind::mode_not_equal:
+      return " != ";
+    case NodeKind::conjunction:
+      return " and ";
+    case NodeKind::disjunction:
+      return " or ";
+    case NodeKind::implication:
+      return " implies ";
+    case NodeKind::always:
+      return "always";
+    case NodeKind::eventually:
+      return "eventually";
+    case NodeKind::historically:
+      return "historically";
+    case NodeKind::once:
+      return "once";
+    default:
+      return "";
   }
 }
 
@@ -446,16 +481,23 @@ std::string to_string(const Formula& formula, int index) {
     return "[" + format_number(node.lower_s) + "," + format_number(node.upper_s) + "]";
   };
   switch (node.kind) {
-    case NodeKind::constant: return format_number(node.constant);
-    case NodeKind::signal: return node.name;
-    case NodeKind::negate: return "(-" + to_string(formula, node.left) + ")";
-    case NodeKind::absolute: return "abs(" + to_string(formula, node.left) + ")";
-    case NodeKind::true_value: return "true";
-    case NodeKind::false_value: return "false";
+    case NodeKind::constant:
+      return format_number(node.constant);
+    case NodeKind::signal:
+      return node.name;
+    case NodeKind::negate:
+      return "(-" + to_string(formula, node.left) + ")";
+    case NodeKind::absolute:
+      return "abs(" + to_string(formula, node.left) + ")";
+    case NodeKind::true_value:
+      return "true";
+    case NodeKind::false_value:
+      return "false";
     case NodeKind::mode_equal:
     case NodeKind::mode_not_equal:
       return "(" + node.name + std::string(operator_text(node.kind)) + node.category + ")";
-    case NodeKind::negation: return "(not " + to_string(formula, node.left) + ")";
+    case NodeKind::negation:
+      return "(not " + to_string(formula, node.left) + ")";
     case NodeKind::always:
     case NodeKind::eventually:
     case NodeKind::historically:

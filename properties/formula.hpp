@@ -17,7 +17,7 @@
 //   factor      := '-' factor | number | identifier | 'abs' '(' expression ')'
 //                | '(' expression ')'
 // Prefix operators bind tightest: `always[0,1] a > 0 and b > 0` is `(always[0,1] a > 0) and
-// (b > 0)`. A category is [A-Za-z0-9_][A-Za-z0-9_-]* (hand commands are named WAM2-CLOSE).
+// (b > 0)`. A category is [A-Za-z_][A-Za-z0-9_-]* (hand commands are named WAM2-CLOSE).
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -71,13 +71,13 @@ bool is_temporal(NodeKind kind);  // the five operators with an interval
 
 struct FormulaNode {
   NodeKind kind = NodeKind::true_value;
-  int left = -1;   // index of the first (or only) operand in Formula::nodes, -1 if none
-  int right = -1;  // index of the second operand, -1 if none
+  int left = -1;          // index of the first (or only) operand in Formula::nodes, -1 if none
+  int right = -1;         // index of the second operand, -1 if none
   double constant = 0.0;  // NodeKind::constant
   double lower_s = 0.0;   // temporal interval [lower_s, upper_s]
   double upper_s = 0.0;
-  std::string name;      // signal name (signal, mode_equal, mode_not_equal)
-  std::string category;  // mode_equal, mode_not_equal
+  std::string name;           // signal name (signal, mode_equal, mode_not_equal)
+  std::string category;       // mode_equal, mode_not_equal
   int position = 0;           // where the node's operator or name starts in the text, from 1
   int category_position = 0;  // where a mode atom's category starts
 };

@@ -66,9 +66,9 @@ BoundFormula bind(Formula formula, const SignalTable& table) {
     const ModeColumn& column = table.mode(bound.columns[k]);
     bound.categories[k] = column.category(node.category);
     if (bound.categories[k] < 0)
-      throw FormulaError(node.category_position,
-                         "unknown category '" + node.category + "' for mode signal '" +
-                             node.name + "'; allowed: " + column.category_names());
+      throw FormulaError(node.category_position, "unknown category '" + node.category +
+                                                     "' for mode signal '" + node.name +
+                                                     "'; allowed: " + column.category_names());
   }
   bound.formula = std::move(formula);
   return bound;
@@ -90,8 +90,10 @@ void RobustnessEvaluator::check_columns(const SignalTable& table) const {
                   table.mode(column).categories[bound_.categories[k]] == node.category
             : true;
     if (!same)
-      throw std::invalid_argument("table's columns differ from those the formula was bound to "
-                                  "(signal '" + node.name + "'); bind the formula again");
+      throw std::invalid_argument(
+          "table's columns differ from those the formula was bound to "
+          "(signal '" +
+          node.name + "'); bind the formula again");
   }
 }
 
@@ -110,8 +112,7 @@ void RobustnessEvaluator::release(const Operand& operand) {
   if (operand.buffer >= 0) free_buffers_.push_back(operand.buffer);
 }
 
-int RobustnessEvaluator::output_for(const Operand& first, const Operand& second,
-                                    std::size_t size) {
+int RobustnessEvaluator::output_for(const Operand& first, const Operand& second, std::size_t size) {
   if (first.buffer >= 0) return first.buffer;
   if (second.buffer >= 0) return second.buffer;
   return acquire(size);
@@ -161,20 +162,34 @@ void RobustnessEvaluator::evaluate_node(int index, const SignalTable& table, Rob
   };
 
   switch (node.kind) {
-    case NodeKind::constant: out.constant = node.constant; return;
-    case NodeKind::signal: out.values = table.numeric(bound_.columns[index]).data(); return;
-    case NodeKind::negate: return combine([](double a, double) { return -a; });
-    case NodeKind::absolute: return combine([](double a, double) { return std::abs(a); });
-    case NodeKind::add: return combine([](double a, double b) { return a + b; });
-    case NodeKind::subtract: return combine([](double a, double b) { return a - b; });
-    case NodeKind::multiply: return combine([](double a, double b) { return a * b; });
-    case NodeKind::divide: return combine([](double a, double b) { return a / b; });
-    case NodeKind::true_value: return fill(kInfinity);
-    case NodeKind::false_value: return fill(-kInfinity);
+    case NodeKind::constant:
+      out.constant = node.constant;
+      return;
+    case NodeKind::signal:
+      out.values = table.numeric(bound_.columns[index]).data();
+      return;
+    case NodeKind::negate:
+      return combine([](double a, double) { return -a; });
+    case NodeKind::absolute:
+      return combine([](double a, double) { return std::abs(a); });
+    case NodeKind::add:
+      return combine([](double a, double b) { return a + b; });
+    case NodeKind::subtract:
+      return combine([](double a, double b) { return a - b; });
+    case NodeKind::multiply:
+      return combine([](double a, double b) { return a * b; });
+    case NodeKind::divide:
+      return combine([](double a, double b) { return a / b; });
+    case NodeKind::true_value:
+      return fill(kInfinity);
+    case NodeKind::false_value:
+      return fill(-kInfinity);
     case NodeKind::less:
-    case NodeKind::less_equal: return comparison([](double a, double b) { return b - a; });
+    case NodeKind::less_equal:
+      return comparison([](double a, double b) { return b - a; });
     case NodeKind::greater:
-    case NodeKind::greater_equal: return comparison([](double a, double b) { return a - b; });
+    case NodeKind::greater_equal:
+      return comparison([](double a, double b) { return a - b; });
     case NodeKind::mode_equal:
     case NodeKind::mode_not_equal: {
       fill(-kInfinity);
@@ -186,7 +201,8 @@ void RobustnessEvaluator::evaluate_node(int index, const SignalTable& table, Rob
         if (samples[i] >= 0 && (samples[i] == category) == equal) values[i] = kInfinity;
       return;
     }
-    case NodeKind::negation: return combine([](double a, double) { return -a; });
+    case NodeKind::negation:
+      return combine([](double a, double) { return -a; });
     case NodeKind::conjunction:
       return combine([](double a, double b) { return std::min(a, b); });
     case NodeKind::disjunction:

@@ -43,7 +43,7 @@ struct BoundFormula {
 BoundFormula bind(Formula formula, const SignalTable& table);
 
 struct Robustness {
-  std::vector<double> values;  // rho(phi, t_i) for every sample i
+  std::vector<double> values;   // rho(phi, t_i) for every sample i
   double value_at_start = 0.0;  // rho(phi, t_0)
   // rho(phi, t_0) > 0. Zero robustness is on the boundary and counts as not satisfied.
   bool verdict = false;

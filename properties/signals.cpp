@@ -15,7 +15,9 @@ const char kSource[] = "signal table";
 
 bool is_identifier(const std::string& name) {
   if (name.empty()) return false;
-  const auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  const auto letter = [](char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+  };
   if (!letter(name[0])) return false;
   for (char c : name)
     if (!letter(c) && !std::isdigit(static_cast<unsigned char>(c))) return false;
