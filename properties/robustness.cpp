@@ -78,23 +78,23 @@ RobustnessEvaluator::RobustnessEvaluator(BoundFormula formula)
     : bound_(std::move(formula)), operands_(bound_.formula.nodes.size()) {}
 
 void RobustnessEvaluator::check_columns(const SignalTable& table) const {
-  for (std::size_t k = 0; k < bound_.formula.nodes.size(); ++k) {
+  const auto same_as_bound = [&](std::size_t k) {
     const FormulaNode& node = bound_.formula.nodes[k];
     const int column = bound_.columns[k];
-    const bool same =
-        node.kind == NodeKind::signal
-            ? column < table.numeric_count() && table.numeric_name(column) == node.name
-        : is_mode_atom(node.kind)
-            ? column < table.mode_count() && table.mode_name(column) == node.name &&
-                  bound_.categories[k] < static_cast<int>(table.mode(column).categories.size()) &&
-                  table.mode(column).categories[bound_.categories[k]] == node.category
-            : true;
-    if (!same)
+    if (node.kind == NodeKind::signal)
+      return column < table.numeric_count() && table.numeric_name(column) == node.name;
+    if (!is_mode_atom(node.kind)) return true;
+    if (column >= table.mode_count() || table.mode_name(column) != node.name) return false;
+    const std::vector<std::string>& categories = table.mode(column).categories;
+    const int category = bound_.categories[k];
+    return category < static_cast<int>(categories.size()) && categories[category] == node.category;
+  };
+  for (std::size_t k = 0; k < bound_.formula.nodes.size(); ++k)
+    if (!same_as_bound(k))
       throw std::invalid_argument(
           "table's columns differ from those the formula was bound to "
           "(signal '" +
-          node.name + "'); bind the formula again");
-  }
+          bound_.formula.nodes[k].name + "'); bind the formula again");
 }
 
 int RobustnessEvaluator::acquire(std::size_t size) {

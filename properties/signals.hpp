@@ -28,7 +28,7 @@ class SignalTable {
   explicit SignalTable(std::vector<double> times_s);
 
   // Names share one namespace, must be identifiers ([A-Za-z_][A-Za-z0-9_]*) so a formula can
-  // name them, and must be unique. Values must be finite and have one entry per time.
+  // name them (a formula keyword such as `once` cannot be), and must be unique. Values must be finite and have one entry per time.
   void add_numeric(std::string name, std::vector<double> values);
   // Categories must be unique and non-empty; every index must be -1 or name a category.
   void add_mode(std::string name, std::vector<std::string> categories, std::vector<int> indices);
