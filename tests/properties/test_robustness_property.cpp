@@ -72,7 +72,7 @@ std::string draw_formula(int depth) {
   static const char* kTemporal[] = {"always", "eventually", "historically", "once"};
   static const char* kBinary[] = {" and ", " or ", " implies "};
   const auto sub = [&] { return "(" + draw_formula(depth - 1) + ")"; };
-  // Past depth 0, two in three draws are temporal, so windows and until are exercised hard.
+  // Past depth 0, nine draws in sixteen are temporal (four of them until): windows get hard use.
   switch (pick(0, depth > 0 ? 16 : 4)) {
     case 0:
     case 1:
