@@ -4,11 +4,15 @@ find_package(Boost 1.74 REQUIRED)
 add_library(handover_properties
   campaign_runner.cpp
   fig14.cpp
+  formula.cpp
   progress_reporter.cpp
+  robustness.cpp
   sequential_test.cpp
   shrink.cpp
+  signals.cpp
   statistics.cpp
   trial_log.cpp
+  windows.cpp
 )
 add_library(handover::properties ALIAS handover_properties)
 target_link_libraries(handover_properties

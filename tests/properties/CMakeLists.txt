@@ -1,3 +1,12 @@
+handover_test(test_properties
+  SOURCES test_formula.cpp test_robustness.cpp test_signals.cpp test_windows.cpp
+  LIBRARIES handover::properties)
+# A fixed seed, so a failure found once is found again.
+handover_test(test_properties_random
+  SOURCES test_robustness_property.cpp
+  LIBRARIES handover::properties rapidcheck rapidcheck_gtest
+  LABEL property
+  ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=2000 max_size=60 verbose_progress=0")
 handover_test(test_properties_statistics
   SOURCES test_sequential_test.cpp test_statistics.cpp
   LIBRARIES handover::properties)
@@ -7,3 +16,4 @@ handover_test(test_properties_campaign
 handover_test(test_properties_shrink
   SOURCES test_shrink.cpp
   LIBRARIES handover::properties)
+handover_test(test_fig14 SOURCES test_fig14.cpp LIBRARIES handover::properties LABEL slow)

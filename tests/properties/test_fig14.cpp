@@ -1,0 +1,66 @@
+#include "properties/fig14.hpp"
+
+#include <gtest/gtest.h>
+
+#include "plants/endpoint/endpoint_plant.hpp"
+
+namespace handover {
+namespace {
+
+const std::string kConfigDir = HANDOVER_CONFIG_DIR;
+
+class Fig14 : public ::testing::Test {
+ protected:
+  Fig14Summary run(const Fig14Options& options) const {
+    return run_fig14(plant, 0.1, tasks, kConfigDir + "/pha_model.yaml", options);
+  }
+  const Fig14Cell& cell(const Fig14Summary& s, const std::string& scenario, double mass) const {
+    for (const Fig14Cell& c : s.cells)
+      if (c.scenario == scenario && c.mass_kg == mass) return c;
+    throw std::logic_error("no such cell");
+  }
+  TaskConfig tasks = TaskConfig::load(kConfigDir + "/task.yaml");
+  EndpointPlant plant{EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml")};
+};
+
+// The paper's findings on seeded endpoint-plant trials (20 per cell, seed 2026).
+TEST_F(Fig14, HeavyObjectIsTrackedAlmostPerfectlyAndErrorsGrowAsMassFalls) {
+  Fig14Options options;
+  options.masses_kg = {0.55, 2.05};
+  options.trials = 20;
+  options.seed = 2026;
+  const Fig14Summary summary = run(options);
+  for (const std::string& scenario : options.scenarios)
+    EXPECT_LE(cell(summary, scenario, 2.05).mean_error_percent, 2.0) << scenario;
+  for (const std::string scenario : {"missed", "stuck"})
+    EXPECT_GT(cell(summary, scenario, 0.55).mean_error_percent,
+              cell(summary, scenario, 2.05).mean_error_percent)
+        << scenario;
+}
+
+TEST_F(Fig14, SameNumbersForAnyThreadCount) {
+  Fig14Options options;
+  options.scenarios = {"stuck", "slipped"};
+  options.masses_kg = {1.175};
+  options.trials = 6;
+  options.threads = 1;
+  const Fig14Summary one = run(options);
+  options.threads = 2;
+  const Fig14Summary two = run(options);
+  EXPECT_EQ(one.to_json(options).dump(), two.to_json(options).dump());
+}
+
+TEST_F(Fig14, CellResultsDoNotDependOnOtherCells) {
+  Fig14Options options;
+  options.scenarios = {"transfer"};
+  options.masses_kg = {0.55};
+  options.trials = 4;
+  const Fig14Summary alone = run(options);
+  options.scenarios = {"missed", "transfer"};
+  const Fig14Summary together = run(options);
+  EXPECT_EQ(cell(alone, "transfer", 0.55).error_percent,
+            cell(together, "transfer", 0.55).error_percent);
+}
+
+}  // namespace
+}  // namespace handover
