@@ -14,3 +14,4 @@ function(handover_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(plants)

@@ -1,0 +1,12 @@
+# The impedance controller on a = [x, y, z, q3] (paper Sec. 3.1), the same for both arms.
+# K_p, K_d as MODEL.md: 500 N/m ("relatively high"; 2 kg sags 4 cm), 50 N·s/m.
+stiffness_N_per_m: [500.0, 500.0, 500.0]
+damping_N_s_per_m: [50.0, 50.0, 50.0]
+# q3 (elbow twist): with the forearm bent 90° and the hand on, J3 sees about 0.25 kg·m², so
+# 10 N·m/rad and 2 N·m·s/rad give about 1 Hz with damping ratio about 0.6, and J3's 0.3 N·m
+# Coulomb friction leaves under 0.03 rad of steady error.
+q3_stiffness_N_m_per_rad: 10.0
+q3_damping_N_m_s_per_rad: 2.0
+# The controller's model has every mass 3 % high: its gravity compensation errs by a few N at
+# the tool (MODEL.md's unmodelled effects). 1.0 gives exact compensation.
+model_mass_scale: 1.03

@@ -1,0 +1,63 @@
+#include "plants/arm/impedance_controller.hpp"
+
+namespace handover {
+namespace {
+
+constexpr int kTwistJoint = 2;  // q3, the paper's orientation joint
+
+}  // namespace
+
+Eigen::Vector4d ImpedanceGains::stiffness() const {
+  return {stiffness_N_per_m.x(), stiffness_N_per_m.y(), stiffness_N_per_m.z(),
+          q3_stiffness_N_m_per_rad};
+}
+
+Eigen::Vector4d ImpedanceGains::damping() const {
+  return {damping_N_s_per_m.x(), damping_N_s_per_m.y(), damping_N_s_per_m.z(),
+          q3_damping_N_m_s_per_rad};
+}
+
+ImpedanceControllerConfig read_impedance_controller_config(const ConfigMap& config) {
+  constexpr Range kGain{0.0, 1e5};
+  ImpedanceControllerConfig result;
+  result.gains.stiffness_N_per_m = config.vector3("stiffness_N_per_m", kGain);
+  result.gains.damping_N_s_per_m = config.vector3("damping_N_s_per_m", kGain);
+  result.gains.q3_stiffness_N_m_per_rad = config.number("q3_stiffness_N_m_per_rad", kGain);
+  result.gains.q3_damping_N_m_s_per_rad = config.number("q3_damping_N_m_s_per_rad", kGain);
+  result.model_mass_scale = config.number("model_mass_scale", Range{0.5, 1.5});
+  config.reject_unknown_keys();
+  return result;
+}
+
+ImpedanceControllerConfig load_impedance_controller_config(const std::string& path) {
+  return read_impedance_controller_config(ConfigMap::load_file(path));
+}
+
+Eigen::Matrix4d compound_jacobian(const ArmModel& model, const JointVector& joint_angles_rad) {
+  Eigen::Matrix4d jacobian = Eigen::Matrix4d::Zero();
+  jacobian.topRows<3>() = model.position_jacobian(joint_angles_rad);
+  jacobian(3, kTwistJoint) = 1.0;
+  return jacobian;
+}
+
+JointTorques impedance_torques(const ArmModel& controller_model,
+                               const JointVector& joint_angles_rad,
+                               const JointVector& joint_rates_rad_per_s,
+                               const CompoundSetPoint& set_point, const ImpedanceGains& gains) {
+  const Eigen::Matrix4d jacobian = compound_jacobian(controller_model, joint_angles_rad);
+  Eigen::Vector4d error;  // a − a_d
+  error.head<3>() = controller_model.tool_position_m(joint_angles_rad) - set_point.position_m;
+  error(3) = joint_angles_rad(kTwistJoint) - set_point.q3_rad;
+  Eigen::Vector4d rate_error = jacobian * joint_rates_rad_per_s;  // ȧ − ȧ_d
+  rate_error.head<3>() -= set_point.velocity_m_per_s;
+  rate_error(3) -= set_point.q3_rate_rad_per_s;
+
+  const Eigen::Vector4d force = gains.stiffness().cwiseProduct(error) +
+                                gains.damping().cwiseProduct(rate_error);
+  const JointTorques torques =
+      controller_model.gravity_torques(joint_angles_rad) - jacobian.transpose() * force;
+  const JointTorques limits = controller_model.parameters().torque_limits_N_m();
+  return torques.cwiseMax(-limits).cwiseMin(limits);
+}
+
+}  // namespace handover

@@ -1,0 +1,135 @@
+#include "plants/arm/reachability.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace handover {
+namespace {
+
+constexpr int kElbowJoint = 3;
+constexpr int kTwistJoint = 2;
+constexpr double kLargestStepRad = 0.5;  // keeps Newton on the seed's branch
+
+std::string format(const char* pattern, auto... values) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+// Distance of joint `index` to its nearer limit (negative outside).
+double limit_margin_rad(const Wam4Parameters& parameters, const JointVector& angles_rad,
+                        int index) {
+  const ArmJoint& joint = parameters.joints[index];
+  return std::min(angles_rad(index) - joint.lower_limit_rad,
+                  joint.upper_limit_rad - angles_rad(index));
+}
+
+// Why these angles are unacceptable, or empty.
+std::string violation(const Wam4Parameters& parameters, const JointVector& angles_rad,
+                      double elbow_margin_rad) {
+  for (int i = 0; i < kArmJointCount; ++i)
+    if (limit_margin_rad(parameters, angles_rad, i) < 0.0)
+      return format("joint %d at %.3f rad is outside its limits [%.3f, %.3f] rad", i + 1,
+                    angles_rad(i), parameters.joints[i].lower_limit_rad,
+                    parameters.joints[i].upper_limit_rad);
+  if (std::abs(angles_rad(kElbowJoint)) < elbow_margin_rad)
+    return format("joint 4 (elbow) at %.3f rad is within %.3f rad of the straight-arm "
+                  "singularity",
+                  angles_rad(kElbowJoint), elbow_margin_rad);
+  return {};
+}
+
+}  // namespace
+
+std::optional<JointVector> solve_position_inverse_kinematics(
+    const ArmModel& model, const Eigen::Vector3d& position_m, double q3_rad,
+    const JointVector& seed_rad, const InverseKinematicsOptions& options) {
+  static constexpr int kFreeJoints[3] = {0, 1, kElbowJoint};  // q3 is given
+  JointVector angles = seed_rad;
+  angles(kTwistJoint) = q3_rad;
+  for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
+    const Eigen::Vector3d error = position_m - model.tool_position_m(angles);
+    if (error.norm() < options.tolerance_m) return angles;
+    const PositionJacobian full = model.position_jacobian(angles);
+    Eigen::Matrix3d jacobian;
+    for (int column = 0; column < 3; ++column) jacobian.col(column) = full.col(kFreeJoints[column]);
+    // Damped least squares: Δ = Jᵀ (J Jᵀ + λ² I)⁻¹ e.
+    const Eigen::Matrix3d damped =
+        jacobian * jacobian.transpose() +
+        options.damping_m * options.damping_m * Eigen::Matrix3d::Identity();
+    Eigen::Vector3d step = jacobian.transpose() * damped.ldlt().solve(error);
+    if (step.norm() > kLargestStepRad) step *= kLargestStepRad / step.norm();
+    for (int column = 0; column < 3; ++column) angles(kFreeJoints[column]) += step(column);
+  }
+  return std::nullopt;
+}
+
+JointVector initial_joint_angles(const ArmModel& model, const Eigen::Vector3d& position_m,
+                                 double q3_rad, const JointVector& seed_rad) {
+  const Wam4Parameters& parameters = model.parameters();
+  const std::optional<JointVector> angles =
+      solve_position_inverse_kinematics(model, position_m, q3_rad, seed_rad);
+  const std::string where = format("%s: set point (%.3f, %.3f, %.3f) m, q3 %.3f rad: ",
+                                   parameters.name.c_str(), position_m.x(), position_m.y(),
+                                   position_m.z(), q3_rad);
+  if (!angles) throw std::domain_error(where + "out of reach (inverse kinematics failed)");
+  const std::string problem = violation(parameters, *angles, 0.0);
+  if (!problem.empty()) throw std::domain_error(where + problem);
+  return *angles;
+}
+
+ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& trajectory,
+                                       const ReachabilityOptions& options) {
+  const Wam4Parameters& parameters = model.parameters();
+  const double start_s = trajectory.waypoints().front().time_s;
+  const double end_s = trajectory.waypoints().back().time_s;
+  ReachabilitySummary summary;
+  summary.smallest_elbow_angle_rad = INFINITY;
+  summary.smallest_limit_margin_rad = INFINITY;
+  JointVector angles = options.seed_rad;
+  for (int sample = 0;; ++sample) {
+    const double time_s = std::min(start_s + sample * options.sample_period_s, end_s);
+    const SetPoint set_point = trajectory.sample(time_s);
+    const std::optional<JointVector> solution = solve_position_inverse_kinematics(
+        model, set_point.position_m, set_point.q3_rad, angles, options.inverse_kinematics);
+    summary.samples = sample + 1;
+    if (!solution) {
+      summary.feasible = false;
+      summary.message = format("%s: at t = %.2f s the set point (%.3f, %.3f, %.3f) m is out of "
+                               "reach (inverse kinematics failed)",
+                               parameters.name.c_str(), time_s, set_point.position_m.x(),
+                               set_point.position_m.y(), set_point.position_m.z());
+      return summary;
+    }
+    angles = *solution;
+    if (sample == 0) summary.initial_joint_angles_rad = angles;
+    const std::string problem = violation(parameters, angles, options.elbow_singularity_margin_rad);
+    if (!problem.empty()) {
+      summary.feasible = false;
+      summary.message = format("%s: at t = %.2f s ", parameters.name.c_str(), time_s) + problem;
+      return summary;
+    }
+    summary.smallest_elbow_angle_rad =
+        std::min(summary.smallest_elbow_angle_rad, std::abs(angles(kElbowJoint)));
+    for (int i = 0; i < kArmJointCount; ++i) {
+      const double margin = limit_margin_rad(parameters, angles, i);
+      if (margin < summary.smallest_limit_margin_rad) {
+        summary.smallest_limit_margin_rad = margin;
+        summary.tightest_joint = i + 1;
+        summary.tightest_time_s = time_s;
+      }
+    }
+    if (time_s >= end_s) return summary;
+  }
+}
+
+std::string ReachabilitySummary::BriefReport() const {
+  if (!feasible) return "infeasible: " + message;
+  return format("feasible over %d samples; smallest |q4| %.3f rad; tightest joint limit: "
+                "joint %d, %.3f rad to spare at t = %.2f s",
+                samples, smallest_elbow_angle_rad, tightest_joint, smallest_limit_margin_rad,
+                tightest_time_s);
+}
+
+}  // namespace handover

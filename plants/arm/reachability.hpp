@@ -1,0 +1,56 @@
+#pragma once
+// Planner check: does a set-point trajectory stay inside the arm's joint limits and away from
+// the elbow singularity (q4 = 0, arm straight) along the way? Checked by sampling, following
+// the inverse kinematics solution continuously from the start.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "core/trajectory.hpp"
+#include "plants/arm/arm_model.hpp"
+
+namespace handover {
+
+struct InverseKinematicsOptions {
+  double tolerance_m = 1e-9;
+  int max_iterations = 100;
+  double damping_m = 1e-3;  // λ of damped least squares, keeps steps bounded near singularity
+};
+
+// Joint angles that put the tool at `position_m` (world) with q3 held at `q3_rad`, found by
+// damped Newton iteration on (q1, q2, q4) from `seed_rad`; empty if it does not converge.
+// The solution lies on the seed's branch (elbow sign), not necessarily within joint limits.
+std::optional<JointVector> solve_position_inverse_kinematics(
+    const ArmModel& model, const Eigen::Vector3d& position_m, double q3_rad,
+    const JointVector& seed_rad, const InverseKinematicsOptions& options = {});
+
+// As above for starting an arm at a set point; throws std::domain_error, naming the arm, if
+// there is no solution from this seed or it violates a joint limit.
+JointVector initial_joint_angles(const ArmModel& model, const Eigen::Vector3d& position_m,
+                                 double q3_rad, const JointVector& seed_rad);
+
+struct ReachabilityOptions {
+  double sample_period_s = 0.05;
+  double elbow_singularity_margin_rad = 0.2;  // |q4| must stay above this
+  // Where the solution starts: elbow bent forward, the branch the WAM works in.
+  JointVector seed_rad = JointVector(0.0, 0.5, 0.0, 1.5);
+  InverseKinematicsOptions inverse_kinematics;
+};
+
+struct ReachabilitySummary {
+  bool feasible = true;
+  std::string message;  // why not, naming the time and the joint; empty when feasible
+  int samples = 0;
+  double smallest_elbow_angle_rad = 0.0;  // min |q4| over the samples
+  double smallest_limit_margin_rad = 0.0;  // min distance of any joint to its nearest limit
+  int tightest_joint = 0;                  // 1-based joint of that margin
+  double tightest_time_s = 0.0;
+  JointVector initial_joint_angles_rad = JointVector::Zero();
+
+  std::string BriefReport() const;
+};
+
+ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& trajectory,
+                                       const ReachabilityOptions& options = {});
+
+}  // namespace handover

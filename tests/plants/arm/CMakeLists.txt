@@ -1,0 +1,4 @@
+handover_test(test_plants_arm
+  SOURCES test_arm_model.cpp test_impedance_controller.cpp test_reachability.cpp
+          test_wam4_model.cpp
+  LIBRARIES handover::plants)
