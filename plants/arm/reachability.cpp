@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 namespace handover {
@@ -17,6 +18,22 @@ std::string format(const char* pattern, auto... values) {
   return text;
 }
 
+// The angle of a vector's projection onto the xy plane.
+double planar_angle_rad(const Eigen::Vector3d& vector) { return std::atan2(vector.y(), vector.x()); }
+
+Eigen::Isometry3d dh_transform(const DhRow& row) {
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.translate(Eigen::Vector3d(row.a_m, 0.0, row.d_m));
+  transform.rotate(Eigen::AngleAxisd(row.alpha_rad, Eigen::Vector3d::UnitX()));
+  return transform;
+}
+
+// Distance of q4 to the nearer of the straight and folded elbow angles.
+double elbow_margin_rad(double straight_rad, double elbow_rad) {
+  const double offset = std::remainder(elbow_rad - straight_rad, std::numbers::pi);
+  return std::abs(offset);
+}
+
 // Distance of joint `index` to its nearer limit (negative outside).
 double limit_margin_rad(const Wam4Parameters& parameters, const JointVector& angles_rad,
                         int index) {
@@ -27,20 +44,32 @@ double limit_margin_rad(const Wam4Parameters& parameters, const JointVector& ang
 
 // Why these angles are unacceptable, or empty.
 std::string violation(const Wam4Parameters& parameters, const JointVector& angles_rad,
-                      double elbow_margin_rad) {
+                      double elbow_margin_limit_rad) {
   for (int i = 0; i < kArmJointCount; ++i)
     if (limit_margin_rad(parameters, angles_rad, i) < 0.0)
       return format("joint %d at %.3f rad is outside its limits [%.3f, %.3f] rad", i + 1,
                     angles_rad(i), parameters.joints[i].lower_limit_rad,
                     parameters.joints[i].upper_limit_rad);
-  if (std::abs(angles_rad(kElbowJoint)) < elbow_margin_rad)
-    return format("joint 4 (elbow) at %.3f rad is within %.3f rad of the straight-arm "
-                  "singularity",
-                  angles_rad(kElbowJoint), elbow_margin_rad);
+  const double straight_rad = straight_elbow_angle_rad(parameters);
+  if (elbow_margin_rad(straight_rad, angles_rad(kElbowJoint)) < elbow_margin_limit_rad)
+    return format("joint 4 (elbow) at %.3f rad is within %.3f rad of the elbow singularity "
+                  "(straight at %.3f rad, folded at %.3f rad)",
+                  angles_rad(kElbowJoint), elbow_margin_limit_rad, straight_rad,
+                  std::remainder(straight_rad + std::numbers::pi, 2.0 * std::numbers::pi));
   return {};
 }
 
 }  // namespace
+
+// In link 3's frame the elbow axis is z: the arm is straight when the shoulder (link 2's
+// origin) and the tool point lie on opposite sides of it along one line through the axis.
+double straight_elbow_angle_rad(const Wam4Parameters& parameters) {
+  const Eigen::Vector3d shoulder = dh_transform(parameters.joints[2].dh).inverse().translation();
+  const Eigen::Vector3d tool_at_zero =
+      dh_transform(parameters.joints[3].dh) * dh_transform(parameters.tool).translation();
+  return std::remainder(planar_angle_rad(shoulder) + std::numbers::pi - planar_angle_rad(tool_at_zero),
+                        2.0 * std::numbers::pi);
+}
 
 std::optional<JointVector> solve_position_inverse_kinematics(
     const ArmModel& model, const Eigen::Vector3d& position_m, double q3_rad,
@@ -85,7 +114,7 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
   const double start_s = trajectory.waypoints().front().time_s;
   const double end_s = trajectory.waypoints().back().time_s;
   ReachabilitySummary summary;
-  summary.smallest_elbow_angle_rad = INFINITY;
+  summary.smallest_elbow_margin_rad = INFINITY;
   summary.smallest_limit_margin_rad = INFINITY;
   JointVector angles = options.seed_rad;
   for (int sample = 0;; ++sample) {
@@ -110,8 +139,9 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
       summary.message = format("%s: at t = %.2f s ", parameters.name.c_str(), time_s) + problem;
       return summary;
     }
-    summary.smallest_elbow_angle_rad =
-        std::min(summary.smallest_elbow_angle_rad, std::abs(angles(kElbowJoint)));
+    summary.smallest_elbow_margin_rad =
+        std::min(summary.smallest_elbow_margin_rad,
+                 elbow_margin_rad(straight_elbow_angle_rad(parameters), angles(kElbowJoint)));
     for (int i = 0; i < kArmJointCount; ++i) {
       const double margin = limit_margin_rad(parameters, angles, i);
       if (margin < summary.smallest_limit_margin_rad) {
@@ -126,9 +156,9 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
 
 std::string ReachabilitySummary::BriefReport() const {
   if (!feasible) return "infeasible: " + message;
-  return format("feasible over %d samples; smallest |q4| %.3f rad; tightest joint limit: "
-                "joint %d, %.3f rad to spare at t = %.2f s",
-                samples, smallest_elbow_angle_rad, tightest_joint, smallest_limit_margin_rad,
+  return format("feasible over %d samples; q4 at least %.3f rad from the elbow singularity; "
+                "tightest joint limit: joint %d, %.3f rad to spare at t = %.2f s",
+                samples, smallest_elbow_margin_rad, tightest_joint, smallest_limit_margin_rad,
                 tightest_time_s);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Planner check: does a set-point trajectory stay inside the arm's joint limits and away from
-// the elbow singularity (q4 = 0, arm straight) along the way? Checked by sampling, following
+// the elbow singularity (arm straight or folded) along the way? Checked by sampling, following
 // the inverse kinematics solution continuously from the start.
 #include <Eigen/Core>
 #include <optional>
@@ -29,9 +29,15 @@ std::optional<JointVector> solve_position_inverse_kinematics(
 JointVector initial_joint_angles(const ArmModel& model, const Eigen::Vector3d& position_m,
                                  double q3_rad, const JointVector& seed_rad);
 
+// The elbow angle q4 at which shoulder, elbow axis and tool line up with the arm stretched out
+// (its longest reach): the elbow singularity. Not 0: the ±4.5 cm elbow offsets put it at about
+// +0.206 rad for the WAM4; the folded singularity is this plus π.
+double straight_elbow_angle_rad(const Wam4Parameters& parameters);
+
 struct ReachabilityOptions {
   double sample_period_s = 0.05;
-  double elbow_singularity_margin_rad = 0.2;  // |q4| must stay above this
+  // q4 must stay this far from the straight (and folded) elbow angle.
+  double elbow_singularity_margin_rad = 0.2;
   // Where the solution starts: elbow bent forward, the branch the WAM works in.
   JointVector seed_rad = JointVector(0.0, 0.5, 0.0, 1.5);
   InverseKinematicsOptions inverse_kinematics;
@@ -41,7 +47,7 @@ struct ReachabilitySummary {
   bool feasible = true;
   std::string message;  // why not, naming the time and the joint; empty when feasible
   int samples = 0;
-  double smallest_elbow_angle_rad = 0.0;  // min |q4| over the samples
+  double smallest_elbow_margin_rad = 0.0;  // min distance of q4 to a singular elbow angle
   double smallest_limit_margin_rad = 0.0;  // min distance of any joint to its nearest limit
   int tightest_joint = 0;                  // 1-based joint of that margin
   double tightest_time_s = 0.0;
