@@ -7,6 +7,7 @@ damping_N_s_per_m: [50.0, 50.0, 50.0]
 # Coulomb friction leaves under 0.03 rad of steady error.
 q3_stiffness_N_m_per_rad: 10.0
 q3_damping_N_m_s_per_rad: 2.0
-# The controller's model has every mass 3 % high: its gravity compensation errs by a few N at
-# the tool (MODEL.md's unmodelled effects). 1.0 gives exact compensation.
+# The controller's model has every mass 3 % high, so its gravity compensation pushes the tool
+# up by about 0.5–0.8 N over the task's set points (a 1–2 mm offset at 500 N/m); MODEL.md's
+# endpoint plants draw σ = 2 N per axis, which would take about ±10 %. 1.0 is exact.
 model_mass_scale: 1.03

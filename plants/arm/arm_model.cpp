@@ -20,7 +20,9 @@ KDL::Frame to_kdl(const Eigen::Isometry3d& pose) {
 
 // KDL's Frame::DH is the standard (distal) convention Rz(θ)·Tz(d)·Tx(a)·Rx(α) of WAM4.md; the
 // joint adds Rz(q) in front, so each segment's tip frame is link i's DH frame.
-KDL::Frame dh_frame(const DhRow& row) { return KDL::Frame::DH(row.a_m, row.alpha_rad, row.d_m, 0.0); }
+KDL::Frame dh_frame(const DhRow& row) {
+  return KDL::Frame::DH(row.a_m, row.alpha_rad, row.d_m, 0.0);
+}
 
 // KDL expresses a segment's inertia in its tip frame, which is where WAM4.md gives it.
 KDL::RigidBodyInertia to_kdl(const MassProperties& body) {

@@ -52,8 +52,8 @@ JointTorques impedance_torques(const ArmModel& controller_model,
   rate_error.head<3>() -= set_point.velocity_m_per_s;
   rate_error(3) -= set_point.q3_rate_rad_per_s;
 
-  const Eigen::Vector4d force = gains.stiffness().cwiseProduct(error) +
-                                gains.damping().cwiseProduct(rate_error);
+  const Eigen::Vector4d force =
+      gains.stiffness().cwiseProduct(error) + gains.damping().cwiseProduct(rate_error);
   const JointTorques torques =
       controller_model.gravity_torques(joint_angles_rad) - jacobian.transpose() * force;
   const JointTorques limits = controller_model.parameters().torque_limits_N_m();

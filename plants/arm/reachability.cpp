@@ -19,7 +19,9 @@ std::string format(const char* pattern, auto... values) {
 }
 
 // The angle of a vector's projection onto the xy plane.
-double planar_angle_rad(const Eigen::Vector3d& vector) { return std::atan2(vector.y(), vector.x()); }
+double planar_angle_rad(const Eigen::Vector3d& vector) {
+  return std::atan2(vector.y(), vector.x());
+}
 
 Eigen::Isometry3d dh_transform(const DhRow& row) {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
@@ -52,11 +54,20 @@ std::string violation(const Wam4Parameters& parameters, const JointVector& angle
                     parameters.joints[i].upper_limit_rad);
   const double straight_rad = straight_elbow_angle_rad(parameters);
   if (elbow_margin_rad(straight_rad, angles_rad(kElbowJoint)) < elbow_margin_limit_rad)
-    return format("joint 4 (elbow) at %.3f rad is within %.3f rad of the elbow singularity "
-                  "(straight at %.3f rad, folded at %.3f rad)",
-                  angles_rad(kElbowJoint), elbow_margin_limit_rad, straight_rad,
-                  std::remainder(straight_rad + std::numbers::pi, 2.0 * std::numbers::pi));
+    return format(
+        "joint 4 (elbow) at %.3f rad is within %.3f rad of the elbow singularity "
+        "(straight at %.3f rad, folded at %.3f rad)",
+        angles_rad(kElbowJoint), elbow_margin_limit_rad, straight_rad,
+        std::remainder(straight_rad + std::numbers::pi, 2.0 * std::numbers::pi));
   return {};
+}
+
+// Torques that hold the arm still with `held_mass_kg` hanging on its tool.
+JointTorques static_torques_N_m(const ArmModel& model, const JointVector& angles_rad,
+                                double held_mass_kg) {
+  const Eigen::Vector3d weight_N(0.0, 0.0, -held_mass_kg * model.parameters().gravity_m_per_s2);
+  return model.gravity_torques(angles_rad) -
+         model.position_jacobian(angles_rad).transpose() * weight_N;
 }
 
 }  // namespace
@@ -67,8 +78,9 @@ double straight_elbow_angle_rad(const Wam4Parameters& parameters) {
   const Eigen::Vector3d shoulder = dh_transform(parameters.joints[2].dh).inverse().translation();
   const Eigen::Vector3d tool_at_zero =
       dh_transform(parameters.joints[3].dh) * dh_transform(parameters.tool).translation();
-  return std::remainder(planar_angle_rad(shoulder) + std::numbers::pi - planar_angle_rad(tool_at_zero),
-                        2.0 * std::numbers::pi);
+  return std::remainder(
+      planar_angle_rad(shoulder) + std::numbers::pi - planar_angle_rad(tool_at_zero),
+      2.0 * std::numbers::pi);
 }
 
 std::optional<JointVector> solve_position_inverse_kinematics(
@@ -99,9 +111,9 @@ JointVector initial_joint_angles(const ArmModel& model, const Eigen::Vector3d& p
   const Wam4Parameters& parameters = model.parameters();
   const std::optional<JointVector> angles =
       solve_position_inverse_kinematics(model, position_m, q3_rad, seed_rad);
-  const std::string where = format("%s: set point (%.3f, %.3f, %.3f) m, q3 %.3f rad: ",
-                                   parameters.name.c_str(), position_m.x(), position_m.y(),
-                                   position_m.z(), q3_rad);
+  const std::string where =
+      format("%s: set point (%.3f, %.3f, %.3f) m, q3 %.3f rad: ", parameters.name.c_str(),
+             position_m.x(), position_m.y(), position_m.z(), q3_rad);
   if (!angles) throw std::domain_error(where + "out of reach (inverse kinematics failed)");
   const std::string problem = violation(parameters, *angles, 0.0);
   if (!problem.empty()) throw std::domain_error(where + problem);
@@ -125,10 +137,11 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
     summary.samples = sample + 1;
     if (!solution) {
       summary.feasible = false;
-      summary.message = format("%s: at t = %.2f s the set point (%.3f, %.3f, %.3f) m is out of "
-                               "reach (inverse kinematics failed)",
-                               parameters.name.c_str(), time_s, set_point.position_m.x(),
-                               set_point.position_m.y(), set_point.position_m.z());
+      summary.message = format(
+          "%s: at t = %.2f s the set point (%.3f, %.3f, %.3f) m is out of "
+          "reach (inverse kinematics failed)",
+          parameters.name.c_str(), time_s, set_point.position_m.x(), set_point.position_m.y(),
+          set_point.position_m.z());
       return summary;
     }
     angles = *solution;
@@ -137,6 +150,20 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
     if (!problem.empty()) {
       summary.feasible = false;
       summary.message = format("%s: at t = %.2f s ", parameters.name.c_str(), time_s) + problem;
+      return summary;
+    }
+    const JointTorques torques = static_torques_N_m(model, angles, options.held_mass_kg);
+    const JointTorques fractions = torques.cwiseAbs().cwiseQuotient(parameters.torque_limits_N_m());
+    int joint = 0;
+    summary.largest_torque_fraction =
+        std::max(summary.largest_torque_fraction, fractions.maxCoeff(&joint));
+    if (fractions(joint) > 1.0) {
+      summary.feasible = false;
+      summary.message = format(
+          "%s: at t = %.2f s joint %d needs %.2f N·m to hold still with %.3f kg on the "
+          "tool, above its %.2f N·m limit",
+          parameters.name.c_str(), time_s, joint + 1, torques(joint), options.held_mass_kg,
+          parameters.joints[joint].torque_limit_N_m);
       return summary;
     }
     summary.smallest_elbow_margin_rad =
@@ -156,10 +183,12 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
 
 std::string ReachabilitySummary::BriefReport() const {
   if (!feasible) return "infeasible: " + message;
-  return format("feasible over %d samples; q4 at least %.3f rad from the elbow singularity; "
-                "tightest joint limit: joint %d, %.3f rad to spare at t = %.2f s",
-                samples, smallest_elbow_margin_rad, tightest_joint, smallest_limit_margin_rad,
-                tightest_time_s);
+  return format(
+      "feasible over %d samples; q4 at least %.3f rad from the elbow singularity; "
+      "tightest joint limit: joint %d, %.3f rad to spare at t = %.2f s; static torque "
+      "up to %.0f %% of a limit",
+      samples, smallest_elbow_margin_rad, tightest_joint, smallest_limit_margin_rad,
+      tightest_time_s, 100.0 * largest_torque_fraction);
 }
 
 }  // namespace handover

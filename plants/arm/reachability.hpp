@@ -38,6 +38,9 @@ struct ReachabilityOptions {
   double sample_period_s = 0.05;
   // q4 must stay this far from the straight (and folded) elbow angle.
   double elbow_singularity_margin_rad = 0.2;
+  // Mass hanging on the tool while the arm holds still at each sample (an uncompensated object):
+  // the static torque g(q) + Jᵀ m g e_z must stay within the joint torque limits.
+  double held_mass_kg = 0.0;
   // Where the solution starts: elbow bent forward, the branch the WAM works in.
   JointVector seed_rad = JointVector(0.0, 0.5, 0.0, 1.5);
   InverseKinematicsOptions inverse_kinematics;
@@ -51,6 +54,7 @@ struct ReachabilitySummary {
   double smallest_limit_margin_rad = 0.0;  // min distance of any joint to its nearest limit
   int tightest_joint = 0;                  // 1-based joint of that margin
   double tightest_time_s = 0.0;
+  double largest_torque_fraction = 0.0;  // max over samples, joints of |static τ| / limit
   JointVector initial_joint_angles_rad = JointVector::Zero();
 
   std::string BriefReport() const;

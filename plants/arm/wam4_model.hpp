@@ -45,8 +45,8 @@ struct Wam4Parameters {
   Eigen::Isometry3d base_in_world = Eigen::Isometry3d::Identity();  // z up
   double gravity_m_per_s2 = 9.81;
   std::array<ArmJoint, kArmJointCount> joints;
-  DhRow tool;               // fixed (θ = 0) transform from link 4 to the tool plate
-  MassProperties payload;   // hand and whatever it carries, in the tool-plate frame
+  DhRow tool;              // fixed (θ = 0) transform from link 4 to the tool plate
+  MassProperties payload;  // hand and whatever it carries, in the tool-plate frame
 
   JointVector lower_limits_rad() const;
   JointVector upper_limits_rad() const;

@@ -1,5 +1,3 @@
-#include "plants/arm/arm_model.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -7,6 +5,8 @@
 #include <kdl/frames.hpp>
 #include <numbers>
 #include <vector>
+
+#include "plants/arm/arm_model.hpp"
 
 namespace handover {
 namespace {
@@ -65,8 +65,7 @@ double potential_energy_J(const ArmModel& model, const JointVector& q) {
   const auto masses = bodies(model.parameters());
   double energy = 0.0;
   for (int i = 0; i < 5; ++i) {
-    const Eigen::Vector3d center =
-        (frames[i] * masses[i].center_of_mass_m.homogeneous()).head<3>();
+    const Eigen::Vector3d center = (frames[i] * masses[i].center_of_mass_m.homogeneous()).head<3>();
     energy += masses[i].mass_kg * model.parameters().gravity_m_per_s2 * center.z();
   }
   return energy;
@@ -91,8 +90,8 @@ double kinetic_energy_by_hand_J(const ArmModel& model, const JointVector& q,
     const Eigen::Vector3d omega(spin(2, 1), spin(0, 2), spin(1, 0));
     const Eigen::Matrix3d inertia_world =
         rotation * masses[i].inertia_about_center_of_mass_kg_m2 * rotation.transpose();
-    energy += 0.5 * masses[i].mass_kg * velocity.squaredNorm() +
-              0.5 * omega.dot(inertia_world * omega);
+    energy +=
+        0.5 * masses[i].mass_kg * velocity.squaredNorm() + 0.5 * omega.dot(inertia_world * omega);
   }
   return energy;
 }
@@ -124,21 +123,20 @@ TEST(ArmModel, ForwardKinematicsMatchesPlainGeometry) {
   EXPECT_LT((wam1.tool_position_m(JointVector::Zero()) - Eigen::Vector3d(0, 0, 0.91)).norm(),
             1e-12);
   // Shoulder pitched forward by π/2: the same straight arm lies along +x.
-  EXPECT_LT((wam1.tool_position_m(JointVector(0, kPi / 2, 0, 0)) - Eigen::Vector3d(0.91, 0, 0))
-                .norm(),
-            1e-12);
+  EXPECT_LT(
+      (wam1.tool_position_m(JointVector(0, kPi / 2, 0, 0)) - Eigen::Vector3d(0.91, 0, 0)).norm(),
+      1e-12);
   // Elbow bent π/2 (forward, about +y) with the upper arm vertical: the elbow sits at
   // (0.045, 0, 0.55); the forearm's −4.5 cm offset now points up and the 0.36 m forearm and
   // plate point along +x: tool at (0.045 + 0.36, 0, 0.55 + 0.045).
-  EXPECT_LT((wam1.tool_position_m(JointVector(0, 0, 0, kPi / 2)) -
-             Eigen::Vector3d(0.405, 0, 0.595))
+  EXPECT_LT((wam1.tool_position_m(JointVector(0, 0, 0, kPi / 2)) - Eigen::Vector3d(0.405, 0, 0.595))
                 .norm(),
             1e-12);
   // WAM2 stands at (1, 0, 0) turned half a turn: pitched forward it reaches toward WAM1.
   const ArmModel wam2 = load_arm("wam2");
-  EXPECT_LT((wam2.tool_position_m(JointVector(0, kPi / 2, 0, 0)) - Eigen::Vector3d(0.09, 0, 0))
-                .norm(),
-            1e-12);
+  EXPECT_LT(
+      (wam2.tool_position_m(JointVector(0, kPi / 2, 0, 0)) - Eigen::Vector3d(0.09, 0, 0)).norm(),
+      1e-12);
 }
 
 TEST(ArmModel, ForwardKinematicsMatchesTheDhProductWrittenOut) {
@@ -170,8 +168,8 @@ TEST(ArmModel, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
     PositionJacobian numeric;
     for (int j = 0; j < kArmJointCount; ++j) {
       const JointVector dq = step_rad * JointVector::Unit(j);
-      numeric.col(j) = (model.tool_position_m(q + dq) - model.tool_position_m(q - dq)) /
-                       (2 * step_rad);
+      numeric.col(j) =
+          (model.tool_position_m(q + dq) - model.tool_position_m(q - dq)) / (2 * step_rad);
     }
     EXPECT_LT((model.position_jacobian(q) - numeric).cwiseAbs().maxCoeff(), 1e-8)
         << "q = " << q.transpose();
@@ -206,8 +204,8 @@ TEST(ArmModel, GravityTorquesAreTheGradientOfPotentialEnergy) {
       JointVector gradient;
       for (int j = 0; j < kArmJointCount; ++j) {
         const JointVector dq = step_rad * JointVector::Unit(j);
-        gradient(j) =
-            (potential_energy_J(model, q + dq) - potential_energy_J(model, q - dq)) / (2 * step_rad);
+        gradient(j) = (potential_energy_J(model, q + dq) - potential_energy_J(model, q - dq)) /
+                      (2 * step_rad);
       }
       EXPECT_LT((model.gravity_torques(q) - gradient).cwiseAbs().maxCoeff(), 1e-7)
           << name << " at q = " << q.transpose();

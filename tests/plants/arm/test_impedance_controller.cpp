@@ -1,7 +1,6 @@
-#include "plants/arm/impedance_controller.hpp"
-
 #include <gtest/gtest.h>
 
+#include "plants/arm/impedance_controller.hpp"
 #include "plants/arm/reachability.hpp"
 
 namespace handover {
@@ -108,15 +107,15 @@ class ClosedLoop {
   State derivative(const State& state, const JointTorques& torques) const {
     const JointVector q = state.head<4>(), rates = state.tail<4>();
     State result;
-    result << rates, model_.mass_matrix(q).ldlt().solve(torques - model_.coriolis_torques(q, rates) -
-                                                        model_.gravity_torques(q));
+    result << rates, model_.mass_matrix(q).ldlt().solve(
+                         torques - model_.coriolis_torques(q, rates) - model_.gravity_torques(q));
     return result;
   }
   // One RK4 step; the torque is recomputed at every stage unless `held` gives it.
   State step(const State& state, double step_s, const JointTorques* held) const {
     auto f = [&](const State& x) { return derivative(x, held ? *held : control(x)); };
-    const State k1 = f(state), k2 = f(state + 0.5 * step_s * k1),
-                k3 = f(state + 0.5 * step_s * k2), k4 = f(state + step_s * k3);
+    const State k1 = f(state), k2 = f(state + 0.5 * step_s * k1), k3 = f(state + 0.5 * step_s * k2),
+                k4 = f(state + step_s * k3);
     return state + step_s / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   Eigen::Vector4d error(const State& state) const {

@@ -1,8 +1,7 @@
-#include "plants/arm/reachability.hpp"
-
 #include <gtest/gtest.h>
 
 #include "core/task.hpp"
+#include "plants/arm/reachability.hpp"
 
 namespace handover {
 namespace {
@@ -55,7 +54,8 @@ TEST(Reachability, StraightElbowAngleIsTheLongestReach) {
   EXPECT_GT(reach_m(straight_rad), reach_m(straight_rad + 1e-3));
   EXPECT_GT(reach_m(straight_rad), reach_m(straight_rad - 1e-3));
   EXPECT_NEAR(reach_m(straight_rad), std::hypot(0.045, 0.55) + std::hypot(0.045, 0.36), 1e-12);
-  const PositionJacobian jacobian = model.position_jacobian(JointVector(0.3, 0.4, 0.2, straight_rad));
+  const PositionJacobian jacobian =
+      model.position_jacobian(JointVector(0.3, 0.4, 0.2, straight_rad));
   Eigen::Matrix3d free;
   free << jacobian.col(0), jacobian.col(1), jacobian.col(3);
   EXPECT_NEAR(free.determinant(), 0.0, 1e-12);
@@ -64,8 +64,8 @@ TEST(Reachability, StraightElbowAngleIsTheLongestReach) {
 TEST(Reachability, RejectsTheStraightArmNamingTimeAndJoint) {
   const ArmModel model = load_arm("wam1");
   // 0.912 m from the shoulder: the elbow is within 0.2 rad of straight (full reach 0.915 m).
-  const Trajectory trajectory({{0.0, Eigen::Vector3d(0.4, 0.0, 0.4), 0.0},
-                               {4.0, Eigen::Vector3d(0.72, 0.0, 0.56), 0.0}});
+  const Trajectory trajectory(
+      {{0.0, Eigen::Vector3d(0.4, 0.0, 0.4), 0.0}, {4.0, Eigen::Vector3d(0.72, 0.0, 0.56), 0.0}});
   const ReachabilitySummary summary = check_reachability(model, trajectory);
   EXPECT_FALSE(summary.feasible);
   EXPECT_NE(summary.message.find("joint 4 (elbow)"), std::string::npos) << summary.message;
@@ -74,8 +74,8 @@ TEST(Reachability, RejectsTheStraightArmNamingTimeAndJoint) {
 
 TEST(Reachability, RejectsATwistBeyondItsLimit) {
   const ArmModel model = load_arm("wam1");
-  const Trajectory trajectory({{0.0, Eigen::Vector3d(0.4, 0.0, 0.4), 0.0},
-                               {2.0, Eigen::Vector3d(0.4, 0.0, 0.4), 3.0}});
+  const Trajectory trajectory(
+      {{0.0, Eigen::Vector3d(0.4, 0.0, 0.4), 0.0}, {2.0, Eigen::Vector3d(0.4, 0.0, 0.4), 3.0}});
   const ReachabilitySummary summary = check_reachability(model, trajectory);
   EXPECT_FALSE(summary.feasible);
   EXPECT_NE(summary.message.find("joint 3 at 2.8"), std::string::npos) << summary.message;
@@ -87,7 +87,52 @@ TEST(Reachability, ShippedTaskIsFeasibleForBothArms) {
   for (const auto& [name, trajectory] : {std::pair{"wam1", &task.wam1}, {"wam2", &task.wam2}}) {
     const ReachabilitySummary summary = check_reachability(load_arm(name), *trajectory);
     EXPECT_TRUE(summary.feasible) << summary.BriefReport();
-    std::cout << name << ": " << summary.BriefReport() << "\n";
+  }
+}
+
+TEST(Reachability, RejectsAHeldMassBeyondTheTorqueLimits) {
+  const ArmModel model = load_arm("wam1");
+  // 0.6 m out at table height: J2 carries the arm's and the object's weight on a long lever.
+  const Trajectory trajectory(
+      {{0.0, Eigen::Vector3d(0.35, 0.0, 0.4), 0.0}, {5.0, Eigen::Vector3d(0.6, 0.0, 0.1), 0.0}});
+  ReachabilityOptions options;
+  EXPECT_TRUE(check_reachability(model, trajectory, options).feasible);
+  options.held_mass_kg = 2.05;
+  const ReachabilitySummary summary = check_reachability(model, trajectory, options);
+  EXPECT_FALSE(summary.feasible);
+  EXPECT_NE(summary.message.find("joint 2 needs"), std::string::npos) << summary.message;
+  EXPECT_NE(summary.message.find("with 2.050 kg on the tool, above its 20.00 N·m limit"),
+            std::string::npos)
+      << summary.message;
+}
+
+// The layout recommended in place of the shipped one, so the heaviest object (2.05 kg) can be
+// held within Barrett's joint torque limits: bases 0.8 m apart and every point the arms hold
+// within 0.40 m (horizontally) of their shoulders.
+TEST(Reachability, CompactLayoutHoldsTheHeaviestObject) {
+  const ArmModel wam1 = load_arm("wam1");
+  Wam4Parameters wam2_parameters = load_wam4_parameters(kConfigDir + "/arm_wam2.yaml");
+  wam2_parameters.base_in_world.translation() = Eigen::Vector3d(0.8, 0.0, 0.0);
+  const ArmModel wam2(wam2_parameters);
+  const Trajectory wam1_set_points({{0, {0.30, 0, 0.40}, 0},
+                                    {9, {0.30, -0.25, 0.20}, 0},  // pick-up
+                                    {11, {0.30, -0.25, 0.20}, 0},
+                                    {25, {0.40, 0, 0.35}, 0},  // hand-over
+                                    {47, {0.40, 0, 0.35}, 0},
+                                    {55, {0.30, 0, 0.45}, 0}});
+  const Trajectory wam2_set_points({{0, {0.55, 0, 0.40}, 0},
+                                    {15, {0.55, 0, 0.40}, 0},
+                                    {33, {0.41, 0, 0.35}, 0},  // 1 cm off WAM1's
+                                    {38, {0.41, 0, 0.35}, 0},
+                                    {46, {0.51, 0, 0.35}, 0},       // pull-away: 10 cm
+                                    {54, {0.50, 0.25, 0.20}, 0}});  // drop-off
+  ReachabilityOptions options;
+  options.held_mass_kg = 2.05;  // over the whole run: more than either arm ever holds
+  for (const auto& [model, trajectory] :
+       {std::pair{&wam1, &wam1_set_points}, {&wam2, &wam2_set_points}}) {
+    const ReachabilitySummary summary = check_reachability(*model, *trajectory, options);
+    EXPECT_TRUE(summary.feasible) << summary.BriefReport();
+    EXPECT_LT(summary.largest_torque_fraction, 0.9);
   }
 }
 

@@ -1,10 +1,10 @@
-#include "plants/arm/wam4_model.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <numbers>
 #include <sstream>
+
+#include "plants/arm/wam4_model.hpp"
 
 namespace handover {
 namespace {
@@ -53,23 +53,25 @@ TEST(Wam4Parameters, ShippedArmsHoldWam4mdsNumbers) {
   EXPECT_EQ(wam2.name, "wam2");
   EXPECT_EQ(wam2.base_in_world.translation(), Eigen::Vector3d(1.0, 0.0, 0.0));
   // Turned half a turn: its forward (+x) faces WAM1, its up stays up.
-  EXPECT_LT((wam2.base_in_world.linear() * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitX())
-                .norm(),
-            1e-15);
-  EXPECT_LT((wam2.base_in_world.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ())
-                .norm(),
-            1e-15);
+  EXPECT_LT(
+      (wam2.base_in_world.linear() * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitX()).norm(),
+      1e-15);
+  EXPECT_LT(
+      (wam2.base_in_world.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(),
+      1e-15);
 }
 
 TEST(Wam4Parameters, ErrorsNameTheFieldAndLine) {
-  EXPECT_EQ(error_after_edit("    torque_limit_N_m: 25.0\n", "    torque_limit_N_m: 25.0\n    "
-                                                           "toque: 1\n"),
+  EXPECT_EQ(error_after_edit("    torque_limit_N_m: 25.0\n",
+                             "    torque_limit_N_m: 25.0\n    "
+                             "toque: 1\n"),
             "arm.yaml:25: field 'joints[0].toque': unknown key");
   EXPECT_EQ(error_after_edit("mass_kg: 3.8749", "mass_kg: -3.8749"),
             "arm.yaml:30: field 'joints[1].link.mass_kg': value -3.8749 outside the allowed "
             "range [0.001, 100]");
-  EXPECT_EQ(error_after_edit("limits_rad: [-0.9, 3.1]", "limits_rad: [3.1, -0.9]"),
-            "arm.yaml:62: field 'joints[3].limits_rad': expected [lower, upper] with lower < upper");
+  EXPECT_EQ(
+      error_after_edit("limits_rad: [-0.9, 3.1]", "limits_rad: [3.1, -0.9]"),
+      "arm.yaml:62: field 'joints[3].limits_rad': expected [lower, upper] with lower < upper");
   EXPECT_EQ(error_after_edit("- [0.00027172, 0.01377875, -0.00181920]",
                              "- [0.00127172, 0.01377875, -0.00181920]"),
             "arm.yaml:33: field 'joints[1].link.inertia_about_center_of_mass_kg_m2': inertia "
