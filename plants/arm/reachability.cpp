@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -13,7 +14,7 @@ constexpr int kTwistJoint = 2;
 constexpr double kLargestStepRad = 0.5;  // keeps Newton on the seed's branch
 
 std::string format(const char* pattern, auto... values) {
-  char text[256];
+  char text[512];
   std::snprintf(text, sizeof text, pattern, values...);
   return text;
 }
@@ -126,8 +127,8 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
   const double start_s = trajectory.waypoints().front().time_s;
   const double end_s = trajectory.waypoints().back().time_s;
   ReachabilitySummary summary;
-  summary.smallest_elbow_margin_rad = INFINITY;
-  summary.smallest_limit_margin_rad = INFINITY;
+  summary.smallest_elbow_margin_rad = std::numeric_limits<double>::infinity();
+  summary.smallest_limit_margin_rad = std::numeric_limits<double>::infinity();
   JointVector angles = options.seed_rad;
   for (int sample = 0;; ++sample) {
     const double time_s = std::min(start_s + sample * options.sample_period_s, end_s);
