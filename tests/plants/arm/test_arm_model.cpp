@@ -149,7 +149,7 @@ TEST(ArmModel, ForwardKinematicsMatchesTheDhProductWrittenOut) {
   // Home (0, −2, 0, 3.13), folded. With q1 = q3 = 0 the arm stays in the x–z plane, both
   // pitch axes along y: the upper arm (0.55 m along its axis, 0.045 m offset across it) is
   // pitched by q2, the forearm (−0.045 m across, 0.36 m along) by q2 + q4, so it folds back
-  // up along the upper arm and the tool ends just behind and below the shoulder.
+  // up along the upper arm and the tool ends 0.21 m behind the shoulder, level with it.
   const ArmModel wam1 = load_arm("wam1");
   const Eigen::Vector3d home = wam1.tool_position_m(JointVector(0, -2, 0, 3.13));
   const Eigen::Vector3d upper_arm = 0.55 * Eigen::Vector3d(std::sin(-2.0), 0, std::cos(-2.0)) +
@@ -159,6 +159,7 @@ TEST(ArmModel, ForwardKinematicsMatchesTheDhProductWrittenOut) {
       -0.045 * Eigen::Vector3d(std::cos(forearm_pitch), 0, -std::sin(forearm_pitch)) +
       0.36 * Eigen::Vector3d(std::sin(forearm_pitch), 0, std::cos(forearm_pitch));
   EXPECT_LT((home - (upper_arm + forearm)).norm(), 1e-12) << home.transpose();
+  EXPECT_LT((home - Eigen::Vector3d(-0.2124, 0, 0.0063)).norm(), 1e-4);
 }
 
 TEST(ArmModel, JacobianMatchesFiniteDifferencesOfForwardKinematics) {
