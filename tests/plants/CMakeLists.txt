@@ -1,3 +1,4 @@
 handover_test(test_plants
   SOURCES test_cvode_integrator.cpp test_plant.cpp endpoint/test_endpoint_plant.cpp
   LIBRARIES handover::plants)
+add_subdirectory(arm)
