@@ -1,2 +1,6 @@
 add_executable(bench_properties bench_properties.cpp)
 target_link_libraries(bench_properties PRIVATE handover::properties benchmark::benchmark)
+add_executable(bench_plants bench_plants.cpp)
+target_link_libraries(bench_plants PRIVATE handover::plants benchmark::benchmark)
+add_executable(bench_pha bench_pha.cpp)
+target_link_libraries(bench_pha PRIVATE handover::properties benchmark::benchmark)
