@@ -97,7 +97,8 @@ Fig14Summary run_fig14(const Plant& plant, double period, const TaskConfig& task
     }
     const MeanInterval interval = mean_confidence_interval(cell.error_percent, options.confidence);
     cell.mean_error_percent = interval.mean;
-    cell.interval_low = interval.lower;
+    // A percentage is never negative: clip the symmetric t interval at 0.
+    cell.interval_low = std::max(0.0, interval.lower);
     cell.interval_high = interval.upper;
   }
   summary.wall_time_s =
