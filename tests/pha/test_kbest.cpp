@@ -2,12 +2,32 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <new>
+
 #include "pha/exact.hpp"
 #include "pha/trace_estimation.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 
+// Counts heap allocations while a test asks for it: estimator steps must make none.
+namespace {
+long allocations_seen = 0;
+bool counting_allocations = false;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (counting_allocations) ++allocations_seen;
+  if (void* memory = std::malloc(size ? size : 1)) return memory;
+  throw std::bad_alloc();
+}
+void operator delete(void* memory) noexcept { std::free(memory); }
+void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
+
 namespace handover {
 namespace {
+
+// Keeps the probe allocation from being optimised away.
+void keep_alive(std::vector<double>& values) { asm volatile("" : : "g"(values.data()) : "memory"); }
 
 const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
@@ -83,6 +103,29 @@ TEST(KBest, SmallKAgreesWithExactOnTheMapMode) {
       }
     }
   EXPECT_EQ(disagreements, 0) << "of " << steps << " steps";
+}
+
+TEST(KBest, StepsAllocateNoMemoryAfterConstruction) {
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  const EstimatorInputs inputs = handover_window(model, "transfer", 0);
+  KBestEstimator kbest(discrete, 20);
+  kbest.initialise(inputs.observations.col(0));
+  Eigen::VectorXd held(inputs.inputs.rows());
+  counting_allocations = true;
+  {
+    std::vector<double> probe(16);  // the counter itself works
+    keep_alive(probe);
+  }
+  ASSERT_GE(allocations_seen, 1);
+  allocations_seen = 0;
+  for (long k = 1; k < inputs.observations.cols(); ++k) {
+    held = 0.5 * (inputs.inputs.col(k - 1) + inputs.inputs.col(k));
+    kbest.step(inputs.commands[k - 1], held, inputs.observations.col(k));
+  }
+  counting_allocations = false;
+  EXPECT_EQ(allocations_seen, 0);
+  EXPECT_EQ(kbest.estimate().hypotheses, 20);
 }
 
 TEST(KBest, KEqualOneKeepsOneTrajectoryAndReportsLostMass) {
