@@ -47,3 +47,19 @@ scenarios:
     command_start_s: {WAM2-OPEN: 46.5}
   slipped:                         # at WAM1-OPEN the object slips through WAM2's hand
     outcomes: {WAM1-OPEN: {both: empty}}
+
+# The task executive (paper Sec. 5, step 7): what WAM2 does after the pull-away.
+# scripted: the timeline above, whatever happened. estimate-driven: at decision_time_s WAM2 holds
+# still until its grasp-mode estimate is confident (a mode with probability >= the threshold, or
+# the MAP mode at the timeout), then goes to the drop-off if the mode is WAM2, aborts the
+# transfer if it is both (WAM2 opens, both arms back away), and backs away if it is empty.
+# `handover simulate --policy` overrides the policy.
+executive:
+  policy: scripted
+  decision_time_s: 46.0
+  decision_timeout_s: 4.0
+  probability_threshold: 0.9
+  release_duration_s: 1.0
+  move_duration_s: 4.0
+  wam1_retreat_m: [0.35, 0.00, 0.45]
+  wam2_retreat_m: [0.65, 0.00, 0.40]

@@ -76,7 +76,35 @@ void check_windows(const ConfigMap& where, const std::string& key,
                                  std::string(to_string(windows[i].command)));
 }
 
+ExecutiveOptions read_executive(const ConfigMap& map, double duration_s) {
+  ExecutiveOptions e;
+  const std::string policy = map.text_or("policy", "scripted");
+  if (!parse_policy(policy))
+    throw map.error("policy", "unknown policy '" + policy + "'; expected scripted or estimate-driven");
+  e.policy = *parse_policy(policy);
+  e.decision_time_s = map.number_or("decision_time_s", e.decision_time_s, {0.0, duration_s});
+  e.decision_timeout_s = map.number_or("decision_timeout_s", e.decision_timeout_s, kNonNegative);
+  e.probability_threshold =
+      map.number_or("probability_threshold", e.probability_threshold, {0.5, 1.0});
+  e.release_duration_s = map.number_or("release_duration_s", e.release_duration_s, kPositive);
+  e.move_duration_s = map.number_or("move_duration_s", e.move_duration_s, kPositive);
+  if (map.has("wam1_retreat_m")) e.wam1_retreat_m = map.vector3("wam1_retreat_m");
+  if (map.has("wam2_retreat_m")) e.wam2_retreat_m = map.vector3("wam2_retreat_m");
+  map.reject_unknown_keys();
+  return e;
+}
+
 }  // namespace
+
+std::string_view to_string(ExecutiveOptions::Policy policy) {
+  return policy == ExecutiveOptions::Policy::scripted ? "scripted" : "estimate-driven";
+}
+
+std::optional<ExecutiveOptions::Policy> parse_policy(std::string_view text) {
+  if (text == "scripted") return ExecutiveOptions::Policy::scripted;
+  if (text == "estimate-driven") return ExecutiveOptions::Policy::estimate_driven;
+  return std::nullopt;
+}
 
 bool CommandWindow::contains(double time_s) const {
   return time_s >= start_s - kWindowTolerance_s &&
@@ -132,6 +160,7 @@ class TaskConfigReader {
       task.commands.push_back(window);
     }
     check_windows(root, "commands", task.commands);
+    if (root.has("executive")) task.executive = read_executive(root.map("executive"), task.duration_s);
     apply_outcomes(task.outcomes, read_outcomes(root.map("outcomes")));
 
     ConfigMap scenarios = root.map("scenarios");

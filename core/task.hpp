@@ -30,6 +30,22 @@ class OutcomeTable {
   std::array<std::array<GraspMode, kGraspModeCount>, kHandCommandCount> table_;
 };
 
+// How the task decides after WAM2's exploratory pull-away (paper Sec. 5, step 7).
+struct ExecutiveOptions {
+  enum class Policy { scripted, estimate_driven };
+  Policy policy = Policy::scripted;
+  double decision_time_s = 46.0;      // end of the pull-away: WAM2 decides here
+  double decision_timeout_s = 4.0;    // waits at most this long for a confident estimate
+  double probability_threshold = 0.9; // a mode this probable decides at once
+  double release_duration_s = 1.0;    // WAM2-OPEN window when aborting
+  double move_duration_s = 4.0;       // backing away after an abort or a failed grasp
+  Eigen::Vector3d wam1_retreat_m = Eigen::Vector3d(0.35, 0.0, 0.45);
+  Eigen::Vector3d wam2_retreat_m = Eigen::Vector3d(0.65, 0.0, 0.40);
+};
+std::string_view to_string(ExecutiveOptions::Policy policy);
+// Parses "scripted" or "estimate-driven"; nullopt otherwise.
+std::optional<ExecutiveOptions::Policy> parse_policy(std::string_view text);
+
 struct Task {
   std::string scenario;
   Trajectory wam1{{Waypoint{}}};
@@ -38,6 +54,7 @@ struct Task {
   OutcomeTable outcomes;
   GraspMode initial_mode = GraspMode::empty;
   double duration_s = 60.0;
+  ExecutiveOptions executive;
 
   // The command whose window holds this time, if any.
   std::optional<HandCommand> command_at(double time_s) const;

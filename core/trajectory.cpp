@@ -46,6 +46,21 @@ SetPoint Trajectory::sample(double time_s) const {
   return point;
 }
 
+Trajectory Trajectory::held_from(double time_s) const {
+  std::vector<Waypoint> kept;
+  for (const Waypoint& w : waypoints_)
+    if (w.time_s < time_s) kept.push_back(w);
+  const SetPoint here = sample(time_s);
+  kept.push_back({time_s, here.position_m, here.q3_rad});
+  return Trajectory(std::move(kept));
+}
+
+Trajectory Trajectory::followed_by(const std::vector<Waypoint>& more) const {
+  std::vector<Waypoint> all = waypoints_;
+  all.insert(all.end(), more.begin(), more.end());
+  return Trajectory(std::move(all));
+}
+
 std::vector<double> Trajectory::knot_times() const {
   std::vector<double> times;
   for (const Waypoint& w : waypoints_) times.push_back(w.time_s);

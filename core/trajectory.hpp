@@ -31,6 +31,12 @@ class Trajectory {
   std::vector<double> knot_times() const;
   const std::vector<Waypoint>& waypoints() const { return waypoints_; }
 
+  // The same plan up to `time_s`, then holding still where it is at that time: what a task
+  // executive does before it plans anew.
+  Trajectory held_from(double time_s) const;
+  // This plan followed by `more` (times after the last waypoint's).
+  Trajectory followed_by(const std::vector<Waypoint>& more) const;
+
  private:
   std::vector<Waypoint> waypoints_;
 };

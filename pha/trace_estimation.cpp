@@ -9,44 +9,35 @@
 namespace handover {
 namespace {
 
-// Value of a named column at a row: standard columns by position, others from the extras.
-class ColumnReader {
- public:
-  ColumnReader(const Trace& trace, const std::string& name, const std::string& file)
-      : trace_(trace) {
-    const auto& standard = trace_standard_columns();
-    for (size_t i = 1; i <= 12; ++i)
-      if (standard[i] == name) standard_ = static_cast<int>(i);
-    if (standard_ < 0) extra_ = trace.extra_column(name);
-    if (standard_ < 0 && extra_ < 0)
-      throw InputError(file, 1, name, "the model reads this column but the trace has none");
-  }
-  double operator()(size_t row) const {
-    if (extra_ >= 0) return trace_.extra(row, extra_);
-    const TraceSample& s = trace_.samples[row];
-    const int i = standard_ - 1;
-    const Vec3& v = i < 3 ? s.position_m : i < 6 ? s.velocity_m_per_s : i < 9 ? s.setpoint1_m
-                                                                            : s.setpoint2_m;
-    return v[i % 3];
-  }
-
- private:
-  const Trace& trace_;
-  int standard_ = -1;
-  int extra_ = -1;
-};
-
 Eigen::MatrixXd read_columns(const Trace& trace, const std::vector<std::string>& names,
                              const std::string& file) {
   Eigen::MatrixXd values(names.size(), trace.samples.size());
   for (size_t c = 0; c < names.size(); ++c) {
-    const ColumnReader column(trace, names[c], file);
-    for (size_t row = 0; row < trace.samples.size(); ++row) values(c, row) = column(row);
+    const TraceColumn column(trace, names[c], file);
+    for (size_t row = 0; row < trace.samples.size(); ++row) values(c, row) = column(trace, row);
   }
   return values;
 }
 
 }  // namespace
+
+TraceColumn::TraceColumn(const Trace& trace, const std::string& name, const std::string& file) {
+  const auto& standard = trace_standard_columns();
+  for (size_t i = 1; i <= 12; ++i)
+    if (standard[i] == name) standard_ = static_cast<int>(i);
+  if (standard_ < 0) extra_ = trace.extra_column(name);
+  if (standard_ < 0 && extra_ < 0)
+    throw InputError(file, 1, name, "the model reads this column but the trace has none");
+}
+
+double TraceColumn::operator()(const Trace& trace, size_t row) const {
+  if (extra_ >= 0) return trace.extra(row, extra_);
+  const TraceSample& s = trace.samples[row];
+  const int i = standard_ - 1;
+  const Vec3& v = i < 3 ? s.position_m : i < 6 ? s.velocity_m_per_s : i < 9 ? s.setpoint1_m
+                                                                          : s.setpoint2_m;
+  return v[i % 3];
+}
 
 EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std::string& file) {
   if (trace.samples.size() < 2)

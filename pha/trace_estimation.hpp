@@ -9,6 +9,18 @@
 
 namespace handover {
 
+// A named trace column (a standard one or an extra), resolved once, read at any row; throws
+// InputError naming the file and column when the trace has no such column.
+class TraceColumn {
+ public:
+  TraceColumn(const Trace& trace, const std::string& name, const std::string& file);
+  double operator()(const Trace& trace, size_t row) const;
+
+ private:
+  int standard_ = -1;
+  int extra_ = -1;
+};
+
 struct EstimatorInputs {
   std::vector<double> times_s;
   std::vector<int> commands;       // model command index per sample, −1 for none

@@ -5,12 +5,14 @@ add_library(handover_properties
   campaign_runner.cpp
   fig14.cpp
   formula.cpp
+  online_trial.cpp
   progress_reporter.cpp
   robustness.cpp
   sequential_test.cpp
   shrink.cpp
   signals.cpp
   statistics.cpp
+  task_executive.cpp
   trial_log.cpp
   windows.cpp
 )

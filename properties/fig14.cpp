@@ -12,6 +12,7 @@
 
 #include "core/random.hpp"
 #include "pha/scoring.hpp"
+#include "properties/online_trial.hpp"
 #include "properties/statistics.hpp"
 
 namespace handover {
@@ -35,11 +36,15 @@ struct TrialResult {
 TrialResult run_trial(const Plant& plant, double period, const Task& task, const PhaModel& model,
                       const DiscreteModel& discrete, const Fig14Options& options, double mass,
                       uint64_t seed, uint64_t trial) {
-  const Trace trace = simulate(plant, task, {mass, seed, trial}, period);
-  const EstimatorInputs inputs = bind_trace(model, trace, "simulated trace");
-  auto estimator = make_estimator(options.estimator, discrete, options.k);
-  const EstimateScore score =
-      score_estimates(estimate_trace(*estimator, inputs), inputs.true_modes, model.mode_count());
+  // The paper's experiments: the scripted task, the estimator run on what WAM2 observed.
+  Task scripted = task;
+  scripted.executive.policy = ExecutiveOptions::Policy::scripted;
+  const OnlineTrial run =
+      run_online_trial(plant, period, scripted, discrete, {mass, seed, trial}, {options.estimator, options.k});
+  std::vector<int> truth;
+  for (const TraceSample& s : run.trace.samples)
+    truth.push_back(s.mode ? model.mode_index(std::string(to_string(*s.mode))) : -1);
+  const EstimateScore score = score_estimates(run.estimates, truth, model.mode_count());
   TrialResult result{score.map_error_percent, 0.0, 0};
   int detected = 0;
   for (const TransitionDelay& d : score.delays) {

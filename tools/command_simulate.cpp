@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/task.hpp"
+#include "properties/online_trial.hpp"
 #include "tools/commands.hpp"
 #include "tools/config_paths.hpp"
 
@@ -18,10 +19,22 @@ struct SimulateOptions {
   std::string plant = "endpoint";
   std::string config;
   std::string task = shipped_config("task.yaml");
+  std::string model = shipped_config("pha_model.yaml");
+  std::string policy;
+  int k = 20;
   std::string output;
 };
 
-std::string summary_of(const Trace& trace, const SimulateOptions& o, const std::string& plant) {
+std::string format_seconds(double seconds) {
+  std::ostringstream text;
+  text.precision(4);
+  text << seconds << " s";
+  return text.str();
+}
+
+std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const std::string& plant,
+                       const Task& task) {
+  const Trace& trace = trial.trace;
   std::ostringstream text;
   text.precision(3);
   double worst_error = 0.0, worst_time = 0.0;
@@ -43,7 +56,10 @@ std::string summary_of(const Trace& trace, const SimulateOptions& o, const std::
        << trace.samples.size() << " samples over " << trace.samples.back().time_s
        << " s. True grasp mode: " << modes << ". WAM2's largest distance from its set point was "
        << worst_error * 100.0 << " cm (at " << worst_time
-       << " s). Trace written to " << o.output << ".";
+       << " s). The " << to_string(task.executive.policy) << " task executive "
+       << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s) : std::string("never decided"))
+       << "; task outcome: " << to_string(trial.outcome) << ". Trace (with the online estimate) written to "
+       << o.output << ".";
   return text.str();
 }
 
@@ -66,15 +82,28 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--config", options->config,
                       "Plant config YAML (default: the shipped configs/plant_<plant>.yaml)");
   command->add_option("--task", options->task, "Task and scenarios YAML")->capture_default_str();
+  command->add_option("--model", options->model, "PHA model YAML of the estimator in the loop")
+      ->capture_default_str();
+  command->add_option("--k", options->k, "Mode trajectories kept by the k-best estimator")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--policy", options->policy,
+                      "Task executive: scripted or estimate-driven (default: the task file's)")
+      ->check(CLI::IsMember({"scripted", "estimate-driven"}));
   command->add_option("-o,--output", options->output, "Trace CSV to write")->required();
   command->callback([options] {
-    const Task task = TaskConfig::load(options->task).task(options->scenario);
+    Task task = TaskConfig::load(options->task).task(options->scenario);
+    if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);
-    const Trace trace = simulate(*choice.plant, task,
-                                 {options->mass_kg, options->seed, options->trial},
-                                 choice.sample_period_s);
-    write_trace(trace, options->output);
-    std::cout << summary_of(trace, *options, choice.plant->name()) << '\n';
+    // The estimator, like the paper's, knows the mass of the object it is handed.
+    const DiscreteModel model = discretise(PhaModel::load(options->model, options->mass_kg));
+    OnlineTrialOptions trial_options;
+    trial_options.k = options->k;
+    const OnlineTrial trial =
+        run_online_trial(*choice.plant, choice.sample_period_s, task, model,
+                         {options->mass_kg, options->seed, options->trial}, trial_options);
+    write_trace(trial.trace, options->output);
+    std::cout << summary_of(trial, *options, choice.plant->name(), task) << '\n';
   });
 }
 

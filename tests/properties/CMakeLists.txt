@@ -17,3 +17,6 @@ handover_test(test_properties_shrink
   SOURCES test_shrink.cpp
   LIBRARIES handover::properties)
 handover_test(test_fig14 SOURCES test_fig14.cpp LIBRARIES handover::properties LABEL slow)
+handover_test(test_properties_trial
+  SOURCES test_online_trial.cpp test_task_executive.cpp
+  LIBRARIES handover::properties)

@@ -1,0 +1,131 @@
+#include "properties/online_trial.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace handover {
+namespace {
+
+constexpr const char* kPhaseColumn = "executive_phase";
+
+// Appends the estimator's per-step output as extra columns: map_mode_index, p_<mode>...,
+// est_<state>..., captured_mass, then the executive's phase.
+void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector<EstimateRow>& rows,
+                          const std::vector<double>& phases) {
+  auto column = [&](auto value_of) {
+    std::vector<double> values;
+    for (const EstimateRow& row : rows) values.push_back(value_of(row));
+    return values;
+  };
+  trace.add_extra_column("map_mode_index", column([](const EstimateRow& r) { return double(r.map_mode); }));
+  for (int m = 0; m < model.mode_count(); ++m)
+    trace.add_extra_column("p_" + model.modes[m],
+                           column([m](const EstimateRow& r) { return r.mode_probabilities[m]; }));
+  for (int i = 0; i < model.state_size(); ++i)
+    trace.add_extra_column("est_" + model.state_names[i],
+                           column([i](const EstimateRow& r) { return r.state_mean[i]; }));
+  trace.add_extra_column("captured_mass", column([](const EstimateRow& r) { return r.captured_mass; }));
+  trace.add_extra_column(kPhaseColumn, phases);
+}
+
+}  // namespace
+
+std::string_view to_string(TaskOutcome outcome) {
+  switch (outcome) {
+    case TaskOutcome::delivered: return "delivered";
+    case TaskOutcome::aborted_safely: return "aborted-safely";
+    case TaskOutcome::dropped: return "dropped";
+    case TaskOutcome::unsafe: return "unsafe";
+  }
+  return "unknown";
+}
+
+OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scripted,
+                             const DiscreteModel& discrete, const TrialConditions& conditions,
+                             const OnlineTrialOptions& options) {
+  const PhaModel& model = discrete.model;
+  if (std::abs(period - model.step_s) > 1e-9 * model.step_s)
+    throw std::invalid_argument("the plant samples every " + std::to_string(period) +
+                                " s but the estimator steps every " + std::to_string(model.step_s) + " s");
+  if (model.modes != std::vector<std::string>{"empty", "WAM2", "both"})
+    throw std::invalid_argument("the task executive needs a model with modes [empty, WAM2, both]");
+  Task task = scripted;
+  TaskExecutive executive(scripted, period);
+  auto estimator = make_estimator(options.estimator, discrete, options.k);
+  auto state = plant.start(task, conditions);
+
+  OnlineTrial trial;
+  Trace& trace = trial.trace;
+  trace.extra_columns = plant.extra_columns();
+  std::vector<double> phases;
+  auto record = [&](PlantSample&& sample) {
+    trace.samples.push_back(sample.sample);
+    trace.extra_values.insert(trace.extra_values.end(), sample.extras.begin(), sample.extras.end());
+  };
+  auto after_estimate = [&](double time_s) {
+    const EstimateStep& e = estimator->estimate();
+    trial.estimates.push_back({time_s, e.map_mode, e.mode_probabilities, e.state_mean, e.captured_mass});
+    executive.update(time_s, e, task);
+    phases.push_back(static_cast<double>(executive.phase()));
+  };
+  // Columns are resolved once on the first sample, then read at each new row.
+  record(plant.sample(*state, task));
+  std::vector<TraceColumn> inputs, observations;
+  for (const std::string& name : model.input_columns) inputs.emplace_back(trace, name, "the plant's trace");
+  for (const std::string& name : model.observation_columns)
+    observations.emplace_back(trace, name, "the plant's trace");
+  Eigen::VectorXd y(observations.size()), u_before(inputs.size()), u_now(inputs.size());
+  auto read = [&](const std::vector<TraceColumn>& columns, size_t row, Eigen::VectorXd& out) {
+    for (size_t i = 0; i < columns.size(); ++i) out[i] = columns[i](trace, row);
+  };
+  read(observations, 0, y);
+  estimator->initialise(y);
+  after_estimate(0.0);
+
+  const long steps = std::lround(std::floor(task.duration_s / period + 1e-9));
+  for (long k = 1; k <= steps; ++k) {
+    record(plant.advance(*state, task, k * period));
+    const TraceSample& previous = trace.samples[k - 1];
+    const int command = previous.command
+                            ? model.command_index(std::string(to_string(*previous.command)))
+                            : -1;
+    read(inputs, k - 1, u_before);
+    read(inputs, k, u_now);
+    read(observations, k, y);
+    estimator->step(command, 0.5 * (u_before + u_now), y);
+    after_estimate(trace.samples[k].time_s);
+  }
+  add_estimate_columns(trace, model, trial.estimates, phases);
+  trial.outcome = classify_outcome(trace);
+  trial.decided_at_s = executive.decided_at_s();
+  return trial;
+}
+
+TaskOutcome classify_outcome(const Trace& trace) {
+  const int phase_column = trace.extra_column(kPhaseColumn);
+  if (phase_column < 0 || !trace.has_true_mode())
+    throw std::invalid_argument("classifying an outcome needs true modes and the executive's phase");
+  auto phase = [&](size_t row) { return static_cast<ExecutivePhase>(std::lround(trace.extra(row, phase_column))); };
+  for (size_t row = 0; row < trace.samples.size(); ++row) {
+    const ExecutivePhase p = phase(row);
+    if (p == ExecutivePhase::scripted || p == ExecutivePhase::waiting) continue;
+    const GraspMode mode = *trace.samples[row].mode;
+    if (p == ExecutivePhase::aborting) return mode == GraspMode::empty ? TaskOutcome::dropped
+                                                                       : TaskOutcome::aborted_safely;
+    if (p == ExecutivePhase::retreating) {
+      if (mode == GraspMode::both) return TaskOutcome::unsafe;  // backing away from WAM1's grip
+      return mode == GraspMode::empty ? TaskOutcome::dropped : TaskOutcome::aborted_safely;
+    }
+    // Delivering: WAM2 must hold the object alone from here until its WAM2-OPEN.
+    if (mode != GraspMode::WAM2) return TaskOutcome::unsafe;
+    for (size_t later = row; later < trace.samples.size(); ++later) {
+      const TraceSample& s = trace.samples[later];
+      if (s.command == HandCommand::WAM2_OPEN) return TaskOutcome::delivered;
+      if (s.mode != GraspMode::WAM2) return TaskOutcome::dropped;
+    }
+    return TaskOutcome::dropped;  // never released at the drop-off within the run
+  }
+  return TaskOutcome::aborted_safely;  // no decision within the run: nobody moved
+}
+
+}  // namespace handover

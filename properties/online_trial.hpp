@@ -1,0 +1,44 @@
+#pragma once
+// One trial with the estimator in the loop: the plant runs the task, the estimator steps at
+// its own rate on what WAM2 would have (its observations, both set points, the hand commands;
+// never the plant's truth), and the task executive branches on the estimate.
+#include <string>
+#include <vector>
+
+#include "pha/trace_estimation.hpp"
+#include "plants/plant.hpp"
+#include "properties/task_executive.hpp"
+
+namespace handover {
+
+// What became of the hand-over, judged from the truth (MODEL.md, issue "the task decides").
+enum class TaskOutcome {
+  delivered,       // WAM2 carried the object to the drop-off and released it there
+  aborted_safely,  // the transfer stopped without anyone moving off with a shared object
+  dropped,         // the object was lost, but nobody moved unsafely
+  unsafe,          // WAM2 went for the drop-off while WAM1 held the object, or holding nothing
+};
+std::string_view to_string(TaskOutcome outcome);
+
+struct OnlineTrialOptions {
+  std::string estimator = "kbest";
+  int k = 20;
+};
+
+struct OnlineTrial {
+  Trace trace;  // the plant's trace plus estimator and executive columns
+  std::vector<EstimateRow> estimates;
+  TaskOutcome outcome = TaskOutcome::delivered;
+  std::optional<double> decided_at_s;
+};
+
+// The plant's sample period must equal the model's step. `task` is the scripted task; the
+// trial's executive plans on a copy of it.
+OnlineTrial run_online_trial(const Plant& plant, double sample_period_s, const Task& task,
+                             const DiscreteModel& model, const TrialConditions& conditions,
+                             const OnlineTrialOptions& options);
+
+// The outcome from a trace's true modes, commands and `executive_phase` column.
+TaskOutcome classify_outcome(const Trace& trace);
+
+}  // namespace handover

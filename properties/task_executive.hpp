@@ -1,0 +1,48 @@
+#pragma once
+// The task executive: after WAM2's exploratory pull-away, the task goes on only as WAM2's
+// grasp-mode estimate allows (paper Sec. 5: "the manipulator receiving the object cannot move
+// away until it is certain that the manipulator passing the object has released").
+#include <optional>
+#include <string_view>
+
+#include "core/task.hpp"
+#include "pha/estimator.hpp"
+
+namespace handover {
+
+enum class ExecutivePhase {
+  scripted = 0,    // before the decision
+  waiting = 1,     // holding still for a confident estimate
+  delivering = 2,  // on to the drop-off
+  aborting = 3,    // WAM2 lets go, both arms back away
+  retreating = 4,  // WAM2 believes its hand empty and backs away
+};
+std::string_view to_string(ExecutivePhase phase);
+
+class TaskExecutive {
+ public:
+  // `scripted` is the task as planned; the executive changes a copy of it the trial owns.
+  // `step_s` is the estimator's step: commands the executive adds start at the next sample.
+  TaskExecutive(const Task& scripted, double step_s);
+
+  // After each estimator step at `time_s`: may change `task` from `time_s` on. The estimate's
+  // mode order is the grasp modes' (empty, WAM2, both).
+  void update(double time_s, const EstimateStep& estimate, Task& task);
+  ExecutivePhase phase() const { return phase_; }
+  std::optional<double> decided_at_s() const { return decided_at_s_; }
+
+ private:
+  void hold(double time_s, Task& task);
+  void deliver(double time_s, Task& task) const;
+  void abort(double time_s, Task& task) const;
+  void retreat(double time_s, Task& task) const;
+  void back_away(double from_s, Task& task) const;
+
+  const Task& scripted_;
+  ExecutiveOptions options_;
+  double step_s_;
+  ExecutivePhase phase_ = ExecutivePhase::scripted;
+  std::optional<double> decided_at_s_;
+};
+
+}  // namespace handover

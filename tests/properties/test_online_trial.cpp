@@ -1,0 +1,79 @@
+#include "properties/online_trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include "pha/kbest.hpp"
+#include "plants/endpoint/endpoint_plant.hpp"
+
+namespace handover {
+namespace {
+
+const std::string kConfigDir = HANDOVER_CONFIG_DIR;
+
+class OnlineTrialTest : public ::testing::Test {
+ protected:
+  OnlineTrial run(const std::string& scenario, ExecutiveOptions::Policy policy, double mass,
+                  uint64_t trial) const {
+    Task task = tasks.task(scenario);
+    task.executive.policy = policy;
+    const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", mass));
+    return run_online_trial(plant, 0.1, task, model, {mass, 17, trial}, {});
+  }
+  TaskConfig tasks = TaskConfig::load(kConfigDir + "/task.yaml");
+  EndpointPlant plant{EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml")};
+};
+
+TEST_F(OnlineTrialTest, EstimatorInTheLoopEqualsOfflineOnTheRecordedTrace) {
+  const OnlineTrial trial = run("slipped", ExecutiveOptions::Policy::estimate_driven, 1.175, 2);
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  KBestEstimator offline(discrete, 20);
+  const auto rows = estimate_trace(offline, bind_trace(model, trial.trace, "recorded"));
+  ASSERT_EQ(rows.size(), trial.estimates.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_LE((rows[k].mode_probabilities - trial.estimates[k].mode_probabilities).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LE((rows[k].state_mean - trial.estimates[k].state_mean).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  // The recorded columns are what the estimator said online.
+  const int p_both = trial.trace.extra_column("p_both");
+  ASSERT_GE(p_both, 0);
+  EXPECT_EQ(trial.trace.extra(400, p_both), trial.estimates[400].mode_probabilities[2]);
+}
+
+TEST_F(OnlineTrialTest, EachPolicyBranchHasItsKnownOutcome) {
+  using enum ExecutiveOptions::Policy;
+  struct Case {
+    std::string scenario;
+    ExecutiveOptions::Policy policy;
+    TaskOutcome outcome;
+  };
+  for (const Case& c : {Case{"transfer", scripted, TaskOutcome::delivered},
+                        Case{"missed", scripted, TaskOutcome::unsafe},
+                        Case{"stuck", scripted, TaskOutcome::unsafe},
+                        Case{"transfer", estimate_driven, TaskOutcome::delivered},
+                        Case{"missed", estimate_driven, TaskOutcome::dropped},
+                        Case{"stuck", estimate_driven, TaskOutcome::aborted_safely},
+                        Case{"slipped", estimate_driven, TaskOutcome::dropped}}) {
+    const OnlineTrial trial = run(c.scenario, c.policy, 2.05, 0);
+    EXPECT_EQ(trial.outcome, c.outcome) << c.scenario << " " << to_string(c.policy) << ": got "
+                                        << to_string(trial.outcome);
+  }
+}
+
+TEST_F(OnlineTrialTest, AbortedStuckRunReleasesAndBacksAway) {
+  const OnlineTrial trial = run("stuck", ExecutiveOptions::Policy::estimate_driven, 2.05, 0);
+  ASSERT_TRUE(trial.decided_at_s.has_value());
+  const TraceSample& last = trial.trace.samples.back();
+  EXPECT_EQ(last.mode, GraspMode::empty);  // WAM2 let go
+  EXPECT_NEAR((last.setpoint2_m - Eigen::Vector3d(0.65, 0.0, 0.40)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((last.setpoint1_m - Eigen::Vector3d(0.35, 0.0, 0.45)).norm(), 0.0, 1e-12);
+}
+
+TEST_F(OnlineTrialTest, RejectsAPlantThatSamplesAtAnotherRate) {
+  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  EXPECT_THROW(run_online_trial(plant, 0.05, tasks.task("transfer"), model, {}, {}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace handover
