@@ -45,10 +45,13 @@ int ConfigMap::line_of(const YAML::Node& node) const {
   return node.Mark().is_null() ? 0 : node.Mark().line + 1;
 }
 
-InputError ConfigMap::error(const std::string& key, const std::string& message) const {
+int ConfigMap::line(const std::string& key) const {
   YAML::Node child = node_[key];
-  int line = child.IsDefined() ? line_of(child) : line_of(node_);
-  return InputError(*file_, line, field(key), message);
+  return child.IsDefined() ? line_of(child) : line_of(node_);
+}
+
+InputError ConfigMap::error(const std::string& key, const std::string& message) const {
+  return InputError(*file_, line(key), field(key), message);
 }
 
 bool ConfigMap::has(const std::string& key) const {

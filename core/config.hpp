@@ -51,7 +51,9 @@ class ConfigMap {
   // Throws for the first key that no accessor read.
   void reject_unknown_keys() const;
 
-  // An error at `key` (its line if present, else this map's line).
+  // The line of `key` if present, else this map's line (0 when unknown).
+  int line(const std::string& key) const;
+  // An error at `key` (at line(key)).
   InputError error(const std::string& key, const std::string& message) const;
   const std::string& file() const { return *file_; }
   std::string field(const std::string& key) const;

@@ -3,9 +3,11 @@ find_package(Boost 1.74 REQUIRED)
 
 add_library(handover_properties
   campaign_runner.cpp
+  estimate_signals.cpp
   fig14.cpp
   formula.cpp
   progress_reporter.cpp
+  property_suite.cpp
   robustness.cpp
   sequential_test.cpp
   shrink.cpp

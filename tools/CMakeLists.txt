@@ -1,5 +1,6 @@
 add_executable(handover
   main.cpp
+  command_check.cpp
   command_estimate.cpp
   command_fig14.cpp
   command_simulate.cpp

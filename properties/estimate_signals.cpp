@@ -1,0 +1,102 @@
+#include "properties/estimate_signals.hpp"
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "core/csv.hpp"
+#include "core/error.hpp"
+#include "core/modes.hpp"
+
+namespace handover {
+namespace {
+
+const char kStatePrefix[] = "est_";
+const char kProbabilityPrefix[] = "p_";
+
+bool starts_with(std::string_view text, std::string_view prefix) {
+  return text.substr(0, prefix.size()) == prefix;
+}
+
+// Euclidean distance per sample between two triples of numeric columns.
+std::vector<double> distance_m(const SignalTable& table, const std::string& a_prefix,
+                               const std::string& b_prefix) {
+  std::vector<double> distances(table.size(), 0.0);
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::vector<double>& a = table.numeric(a_prefix + axis);
+    const std::vector<double>& b = table.numeric(b_prefix + axis);
+    for (std::size_t i = 0; i < distances.size(); ++i)
+      distances[i] += (a[i] - b[i]) * (a[i] - b[i]);
+  }
+  for (double& distance : distances) distance = std::sqrt(distance);
+  return distances;
+}
+
+}  // namespace
+
+SignalTable make_run_signal_table(const Trace& trace) {
+  SignalTable table = make_signal_table(trace);
+  table.add_numeric("tracking_error", distance_m(table, "pos_", "xd2_"));
+  return table;
+}
+
+void add_estimate_signals(const std::string& estimates_path, SignalTable* table) {
+  const CsvTable csv = read_csv(estimates_path);
+  const int time_column = csv.column("time");
+  const int map_column = csv.column("map_mode");
+  const std::vector<double>& trace_times_s = table->times_s();
+  if (csv.rows.size() != trace_times_s.size()) {
+    const int line = csv.rows.empty() ? 1 : csv.rows.back().line;
+    throw InputError(estimates_path, line, "",
+                     "has " + std::to_string(csv.rows.size()) + " samples but the trace has " +
+                         std::to_string(trace_times_s.size()) +
+                         "; estimates must come from this trace");
+  }
+
+  std::vector<std::string> categories;
+  for (GraspMode mode : kGraspModes) categories.emplace_back(to_string(mode));
+  std::vector<int> map_modes(csv.rows.size());
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    const CsvRow& row = csv.rows[i];
+    const double time_s = parse_number(csv, row, time_column);
+    // est.csv times are written to round-trip, so the same trace gives equal times exactly.
+    if (time_s != trace_times_s[i])
+      throw InputError(estimates_path, row.line, "time",
+                       "time " + format_number(time_s) + " differs from the trace's " +
+                           format_number(trace_times_s[i]) + " at sample " + std::to_string(i) +
+                           "; estimates must come from this trace");
+    const std::optional<GraspMode> mode = parse_grasp_mode(row.fields[map_column]);
+    if (!mode)
+      throw InputError(estimates_path, row.line, "map_mode",
+                       "unknown mode '" + row.fields[map_column] + "'; expected one of " +
+                           grasp_mode_names());
+    map_modes[i] = static_cast<int>(*mode);
+  }
+
+  // Probabilities and captured mass keep their names; the other columns are states.
+  const int captured_column = csv.column("captured_mass");
+  std::vector<std::pair<std::string, int>> numeric_columns;
+  for (int c = 0; c < static_cast<int>(csv.header.size()); ++c) {
+    if (c == time_column || c == map_column) continue;
+    const std::string& name = csv.header[c];
+    const bool keeps_name = c == captured_column || starts_with(name, kProbabilityPrefix);
+    numeric_columns.emplace_back(keeps_name ? name : kStatePrefix + name, c);
+  }
+  table->add_mode("map_mode", std::move(categories), std::move(map_modes));
+  for (const auto& [name, column] : numeric_columns) {
+    std::vector<double> values(csv.rows.size());
+    for (std::size_t i = 0; i < csv.rows.size(); ++i)
+      values[i] = parse_number(csv, csv.rows[i], column);
+    table->add_numeric(name, std::move(values));
+  }
+  if (table->numeric_index("est_x") >= 0 && table->numeric_index("est_y") >= 0 &&
+      table->numeric_index("est_z") >= 0)
+    table->add_numeric("estimate_error", distance_m(*table, kStatePrefix, "pos_"));
+}
+
+bool is_estimate_signal(std::string_view name) {
+  return name == "map_mode" || name == "captured_mass" || name == "estimate_error" ||
+         starts_with(name, kProbabilityPrefix) || starts_with(name, kStatePrefix);
+}
+
+}  // namespace handover

@@ -1,0 +1,28 @@
+#pragma once
+// The signals a property suite reads from one run: the trace's columns, the derived
+// tracking error and, when an estimator was run over the trace, its est.csv columns.
+#include <string>
+#include <string_view>
+
+#include "core/trace.hpp"
+#include "properties/signals.hpp"
+
+namespace handover {
+
+// make_signal_table's signals plus `tracking_error` = |pos - xd2| (Euclidean, metres).
+SignalTable make_run_signal_table(const Trace& trace);
+
+// Adds an est.csv (see pha/trace_estimation.hpp) to a table made from the trace it was
+// computed from: `map_mode` (mode signal: empty, WAM2, both), every `p_<mode>`, each state
+// column under the prefix `est_` (est_x ...), `captured_mass` and, when the states include x, y
+// and z, `estimate_error` = |est position - pos| (Euclidean, metres).
+// Throws InputError naming the file, line and field: a missing time or map_mode column, a time
+// that differs from the trace's at the same sample, a row count that differs from the trace's,
+// an unknown map_mode, a number that is not finite.
+void add_estimate_signals(const std::string& estimates_path, SignalTable* table);
+
+// True for the names only an est.csv provides, so a property that reads one is not
+// applicable to a run without estimates rather than misspelt.
+bool is_estimate_signal(std::string_view name);
+
+}  // namespace handover

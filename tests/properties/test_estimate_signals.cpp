@@ -1,0 +1,111 @@
+#include "properties/estimate_signals.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "support/temp_dir.hpp"
+
+namespace handover {
+namespace {
+
+// Three samples; WAM2 is 3-4-0 (5 m) from its set point at t = 0.5 and on it otherwise.
+Trace small_trace() {
+  Trace trace;
+  for (int i = 0; i < 3; ++i) {
+    TraceSample sample;
+    sample.time_s = 0.5 * i;
+    sample.position_m = Vec3(1.0, 2.0, 3.0);
+    sample.setpoint2_m = i == 1 ? Vec3(4.0, 6.0, 3.0) : sample.position_m;
+    sample.mode = GraspMode::empty;
+    trace.samples.push_back(sample);
+  }
+  return trace;
+}
+
+const char kHeader[] = "time,map_mode,p_empty,p_WAM2,p_both,x,y,z,captured_mass\n";
+
+std::string error_for(const std::string& estimates_path) {
+  SignalTable table = make_run_signal_table(small_trace());
+  try {
+    add_estimate_signals(estimates_path, &table);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(EstimateSignals, TrackingErrorIsTheDistanceToTheSetPoint) {
+  const SignalTable table = make_run_signal_table(small_trace());
+  EXPECT_EQ(table.numeric("tracking_error"), (std::vector<double>{0.0, 5.0, 0.0}));
+  EXPECT_GE(table.mode_index("mode"), 0);  // the trace's own signals are still there
+}
+
+TEST(EstimateSignals, AddsTheEstimateColumns) {
+  testing::TempDir directory;
+  const std::string path = directory.write(
+      "est.csv", std::string(kHeader) +
+                     "0,empty,1,0,0,1,2,3,1\n"
+                     "0.5,WAM2,0.1,0.8,0.1,1,2,5,0.995\n"
+                     "1,both,0,0,1,1,2,3,1\n");
+  SignalTable table = make_run_signal_table(small_trace());
+  add_estimate_signals(path, &table);
+  const ModeColumn& map_mode = table.mode("map_mode");
+  EXPECT_EQ(map_mode.category_names(), "empty, WAM2, both");
+  EXPECT_EQ(map_mode.indices, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(table.numeric("p_WAM2")[1], 0.8);
+  EXPECT_EQ(table.numeric("est_z")[1], 5.0);
+  EXPECT_EQ(table.numeric("captured_mass")[1], 0.995);
+  EXPECT_EQ(table.numeric("estimate_error"), (std::vector<double>{0.0, 2.0, 0.0}));
+  EXPECT_EQ(table.numeric_index("x"), -1);  // states only under their prefix
+}
+
+TEST(EstimateSignals, RejectsTimesThatDifferFromTheTrace) {
+  testing::TempDir directory;
+  const std::string path = directory.write(
+      "est.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n0.6,empty,1,0,0,1,2,3,1\n"
+                                        "1,empty,1,0,0,1,2,3,1\n");
+  EXPECT_EQ(error_for(path), path + ":3: field 'time': time 0.6 differs from the trace's 0.5 at "
+                                    "sample 1; estimates must come from this trace");
+}
+
+TEST(EstimateSignals, RejectsAnotherLength) {
+  testing::TempDir directory;
+  const std::string path =
+      directory.write("est.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n");
+  EXPECT_EQ(error_for(path), path + ":2: has 1 samples but the trace has 3; estimates must come "
+                                    "from this trace");
+}
+
+TEST(EstimateSignals, RejectsUnknownModesMissingColumnsAndNonFiniteNumbers) {
+  testing::TempDir directory;
+  const std::string unknown_mode = directory.write(
+      "mode.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n0.5,WAM1,1,0,0,1,2,3,1\n"
+                                         "1,empty,1,0,0,1,2,3,1\n");
+  EXPECT_EQ(error_for(unknown_mode),
+            unknown_mode + ":3: field 'map_mode': unknown mode 'WAM1'; expected one of empty, "
+                           "WAM2, both");
+  const std::string no_map = directory.write("no_map.csv", "time,p_empty\n0,1\n0.5,1\n1,1\n");
+  EXPECT_EQ(error_for(no_map), no_map + ":1: field 'map_mode': missing column");
+  const std::string not_finite = directory.write(
+      "nan.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n0.5,empty,1,0,0,1,nan,3,1\n"
+                                        "1,empty,1,0,0,1,2,3,1\n");
+  EXPECT_NE(error_for(not_finite).find(not_finite + ":3:"), std::string::npos)
+      << error_for(not_finite);
+}
+
+TEST(EstimateSignals, KnowsWhichNamesOnlyEstimatesProvide) {
+  EXPECT_TRUE(is_estimate_signal("map_mode"));
+  EXPECT_TRUE(is_estimate_signal("p_both"));
+  EXPECT_TRUE(is_estimate_signal("est_x"));
+  EXPECT_TRUE(is_estimate_signal("estimate_error"));
+  EXPECT_TRUE(is_estimate_signal("captured_mass"));
+  EXPECT_FALSE(is_estimate_signal("mode"));
+  EXPECT_FALSE(is_estimate_signal("tracking_error"));
+  EXPECT_FALSE(is_estimate_signal("pos_x"));
+}
+
+}  // namespace
+}  // namespace handover
