@@ -155,7 +155,8 @@ TEST(PropertySuite, MissingSignalsAndNeedsMakeAPropertyNotApplicable) {
                  "  - {name: mass, formula: 'always[0,10] captured_mass >= 0.99'}\n"
                  "  - {name: true_mode, formula: 'always[0,10] (mode != both)'}\n"
                  "  - {name: declared, formula: 'x > 0', needs: [true_mode]}\n"
-                 "  - {name: plain, formula: 'x > 0'}\n"),
+                 "  - {name: plain, formula: 'x > 0'}\n"
+                 "  - {name: wants_estimates, formula: 'x > 0', needs: [estimates]}\n"),
       "suite.yaml");
   // A hardware trace: the true mode is unknown at every sample.
   SignalTable table({0.0, 1.0, 2.0});
@@ -173,6 +174,7 @@ TEST(PropertySuite, MissingSignalsAndNeedsMakeAPropertyNotApplicable) {
   EXPECT_EQ(summary.results[3].reason_not_applicable,
             "needs the true mode at every sample; the trace does not have it");
   EXPECT_EQ(summary.results[4].verdict, Verdict::holds);
+  EXPECT_EQ(summary.results[5].reason_not_applicable, "needs estimates; no est.csv was given");
   EXPECT_FALSE(summary.any_failed());  // not applicable is no failure ...
   EXPECT_EQ(summary.count(Verdict::holds), 1);  // ... and no pass
 
