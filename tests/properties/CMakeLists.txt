@@ -20,3 +20,6 @@ handover_test(test_fig14 SOURCES test_fig14.cpp LIBRARIES handover::properties L
 handover_test(test_properties_trial
   SOURCES test_online_trial.cpp test_task_executive.cpp
   LIBRARIES handover::properties)
+handover_test(test_properties_suite
+  SOURCES test_estimate_signals.cpp test_property_suite.cpp
+  LIBRARIES handover::properties)
