@@ -23,7 +23,7 @@ void BM_KBestStep(benchmark::State& state) {
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05);
   const DiscreteModel discrete = discretise(model);
   const EstimatorInputs inputs = transfer_inputs(model);
-  KBestEstimator estimator(discrete, static_cast<int>(state.range(0)));
+  KBestEstimator estimator(discrete, KBestOptions{.k = static_cast<int>(state.range(0))});
   estimator.initialise(inputs.observations.col(0));
   const long steps = inputs.observations.cols();
   long k = 1;

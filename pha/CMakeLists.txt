@@ -2,8 +2,13 @@ add_library(handover_pha
   discretisation.cpp
   estimator.cpp
   exact.cpp
+  flagged_mixture.cpp
+  gpb2.cpp
+  imm.cpp
   kalman.cpp
   kbest.cpp
+  mode_transitions.cpp
+  moment_matching.cpp
   model.cpp
   scoring.cpp
   trace_estimation.cpp

@@ -6,20 +6,18 @@
 #include <stdexcept>
 
 #include "pha/exact.hpp"
+#include "pha/gpb2.hpp"
+#include "pha/imm.hpp"
 #include "pha/kbest.hpp"
 
 namespace handover {
 
-bool CommandClock::advance(int command) {
+StepCommand CommandClock::advance(int command) {
   const bool new_run = command >= 0 && command != previous_;
   step_in_run_ = new_run ? 0 : step_in_run_ + 1;
   previous_ = command;
-  return new_run;
-}
-
-double CommandClock::hazard() const {
   const int remaining = window_steps_ - step_in_run_;
-  return remaining <= 1 ? 1.0 : 1.0 / remaining;
+  return {command, new_run, remaining <= 1 ? 1.0 : 1.0 / remaining};
 }
 
 double log_sum_exp(const double* values, size_t count) {
@@ -31,8 +29,11 @@ double log_sum_exp(const double* values, size_t count) {
   return largest + std::log(sum);
 }
 
-HybridEstimator::HybridEstimator(const DiscreteModel& model)
+HybridEstimator::HybridEstimator(const DiscreteModel& model, bool fixed_size_blocks)
     : model_(model), clock_(model.model.command_window_steps) {
+  fixed_size_blocks_ = fixed_size_blocks;
+  for (const StateBlock& block : model.blocks)
+    if (block.states.size() != 2 || block.observations.size() != 2) fixed_size_blocks_ = false;
   const int n = model.model.state_size();
   estimate_.mode_probabilities = Eigen::VectorXd::Zero(model.model.mode_count());
   estimate_.state_mean = Eigen::VectorXd::Zero(n);
@@ -90,19 +91,29 @@ double HybridEstimator::propagate(HybridGaussian& gaussian, int mode) const {
   double log_likelihood = 0.0;
   for (size_t b = 0; b < blocks; ++b) {
     const StateBlock& block = model_.blocks[b];
-    kalman_predict(gaussian.blocks[b], block.Ad[mode], forcing_[mode * blocks + b], block.Qd[mode]);
-    log_likelihood += kalman_update(gaussian.blocks[b], observation_[b], block.C, block.R);
+    BlockGaussian& g = gaussian.blocks[b];
+    const BlockVector& forcing = forcing_[mode * blocks + b];
+    if (fixed_size_blocks_) {
+      kalman_predict_sized<2, 2>(g, block.Ad[mode], forcing, block.Qd[mode]);
+      log_likelihood += kalman_update_sized<2, 2>(g, observation_[b], block.C, block.R);
+    } else {
+      kalman_predict(g, block.Ad[mode], forcing, block.Qd[mode]);
+      log_likelihood += kalman_update(g, observation_[b], block.C, block.R);
+    }
   }
   return log_likelihood;
 }
 
-void HybridEstimator::summarise(const std::vector<Hypothesis>& hypotheses, double captured_mass) {
+void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double captured_mass) {
   EstimateStep& e = estimate_;
   e.mode_probabilities.setZero();
   e.state_mean.setZero();
   e.state_covariance.setZero();
+  e.hypotheses = 0;
   for (const Hypothesis& h : hypotheses) {
     const double w = std::exp(h.log_weight);
+    if (w == 0.0) continue;  // impossible states (IMM, GPB2) hold stale Gaussians
+    ++e.hypotheses;
     e.mode_probabilities[h.mode] += w;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
       const auto& states = model_.blocks[b].states;
@@ -113,6 +124,7 @@ void HybridEstimator::summarise(const std::vector<Hypothesis>& hypotheses, doubl
   // blocks too, so the cross terms are filled from the means.
   for (const Hypothesis& h : hypotheses) {
     const double w = std::exp(h.log_weight);
+    if (w == 0.0) continue;
     Eigen::VectorXd& deviation = deviation_;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
       const auto& states = model_.blocks[b].states;
@@ -126,14 +138,21 @@ void HybridEstimator::summarise(const std::vector<Hypothesis>& hypotheses, doubl
   }
   e.mode_probabilities.maxCoeff(&e.map_mode);
   e.captured_mass = captured_mass;
-  e.hypotheses = static_cast<int>(hypotheses.size());
 }
 
 std::unique_ptr<HybridEstimator> make_estimator(const std::string& name, const DiscreteModel& model,
-                                                int k) {
-  if (name == "kbest") return std::make_unique<KBestEstimator>(model, k);
-  if (name == "exact") return std::make_unique<ExactEstimator>(model);
-  throw std::invalid_argument("unknown estimator '" + name + "'; known: kbest, exact");
+                                                const EstimatorOptions& options) {
+  const bool fixed = options.fixed_size_blocks;
+  if (name == "kbest") return std::make_unique<KBestEstimator>(model, KBestOptions{options.k, {}, fixed});
+  if (name == "kbest-merge")
+    return std::make_unique<KBestEstimator>(
+        model, KBestOptions{options.k, options.merge_history_steps, fixed});
+  if (name == "imm") return std::make_unique<ImmEstimator>(model, fixed);
+  if (name == "gpb2") return std::make_unique<Gpb2Estimator>(model, fixed);
+  if (name == "exact") return std::make_unique<ExactEstimator>(model, fixed);
+  std::string known;
+  for (const char* n : kEstimatorNames) known += (known.empty() ? "" : ", ") + std::string(n);
+  throw std::invalid_argument("unknown estimator '" + name + "'; known: " + known);
 }
 
 }  // namespace handover

@@ -3,12 +3,15 @@
 // observations (never a plant), and differs from the others only in how it keeps hypotheses.
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pha/discretisation.hpp"
 #include "pha/kalman.hpp"
+#include "pha/mode_transitions.hpp"
 
 namespace handover {
 
@@ -24,6 +27,7 @@ struct Hypothesis {
   double log_weight = 0.0;
   double pending = 0.0;
   HybridGaussian gaussian;
+  uint64_t recent_modes = 0;  // kbest-merge: the last modes, base-(mode count) digits
 };
 
 struct EstimateStep {
@@ -42,9 +46,9 @@ class CommandClock {
  public:
   explicit CommandClock(int window_steps) : window_steps_(window_steps) {}
   void reset() { previous_ = -1; step_in_run_ = 0; }
-  // Registers the command in force over the coming step (−1: none); true if a new run starts.
-  bool advance(int command);
-  double hazard() const;
+  // Registers the command in force over the coming step (−1: none): whether a new run starts
+  // and the hazard of a pending outcome at this step.
+  StepCommand advance(int command);
 
  private:
   int window_steps_;
@@ -52,9 +56,18 @@ class CommandClock {
   int step_in_run_ = 0;
 };
 
+// What make_estimator passes on; each estimator reads the fields it needs.
+struct EstimatorOptions {
+  int k = 20;                    // kbest, kbest-merge: hypotheses kept per step
+  int merge_history_steps = 2;   // kbest-merge: earlier modes two trajectories must share to merge
+  bool fixed_size_blocks = true; // fixed-size Kalman arithmetic for 2-state blocks (the fast path)
+};
+
 class HybridEstimator {
  public:
-  explicit HybridEstimator(const DiscreteModel& model);
+  // `fixed_size_blocks`: filter blocks of 2 states and 2 observations with fixed-size matrices
+  // (same arithmetic, about twice as fast); false keeps the general path everywhere.
+  HybridEstimator(const DiscreteModel& model, bool fixed_size_blocks);
   virtual ~HybridEstimator() = default;
 
   // Conditions the prior on the first observation.
@@ -72,7 +85,7 @@ class HybridEstimator {
   // the observation; returns the log-likelihood.
   double propagate(HybridGaussian& gaussian, int mode) const;
   // Fills the estimate from hypotheses whose weights are normalised (they sum to 1).
-  void summarise(const std::vector<Hypothesis>& hypotheses, double captured_mass);
+  void summarise(std::span<const Hypothesis> hypotheses, double captured_mass);
 
   const DiscreteModel& model_;
   CommandClock clock_;
@@ -82,6 +95,7 @@ class HybridEstimator {
   virtual void do_initialise(const HybridGaussian& gaussian, double log_likelihood) = 0;
   virtual void do_step(int command) = 0;
 
+  bool fixed_size_blocks_;
   std::vector<BlockVector> forcing_;        // per mode and block: Bd u + cd for this step
   std::array<BlockVector, kMaxBlocks> observation_;
   Eigen::VectorXd deviation_;  // scratch for summarise()
@@ -90,8 +104,13 @@ class HybridEstimator {
 // log(Σ exp(values)) without overflow.
 double log_sum_exp(const double* values, size_t count);
 
-// Creates an estimator by name: "kbest" (k trajectories) or "exact".
+// The names make_estimator knows.
+inline constexpr std::array<const char*, 5> kEstimatorNames = {"kbest", "kbest-merge", "imm",
+                                                               "gpb2", "exact"};
+
+// Creates an estimator by name: "kbest" (k trajectories), "kbest-merge" (k trajectories, those
+// with the same recent modes merged), "imm", "gpb2" or "exact" (short horizons only).
 std::unique_ptr<HybridEstimator> make_estimator(const std::string& name, const DiscreteModel& model,
-                                                int k);
+                                                const EstimatorOptions& options = {});
 
 }  // namespace handover

@@ -6,8 +6,9 @@
 
 namespace handover {
 
-ExactEstimator::ExactEstimator(const DiscreteModel& model, size_t max_hypotheses)
-    : HybridEstimator(model), max_hypotheses_(max_hypotheses) {}
+ExactEstimator::ExactEstimator(const DiscreteModel& model, bool fixed_size_blocks,
+                               size_t max_hypotheses)
+    : HybridEstimator(model, fixed_size_blocks), max_hypotheses_(max_hypotheses) {}
 
 void ExactEstimator::do_initialise(const HybridGaussian& gaussian, double) {
   hypotheses_.clear();
@@ -18,28 +19,14 @@ void ExactEstimator::do_initialise(const HybridGaussian& gaussian, double) {
 }
 
 void ExactEstimator::do_step(int command) {
-  const bool new_run = clock_.advance(command);
-  const double hazard = clock_.hazard();
+  const StepCommand step = clock_.advance(command);
   successors_.clear();
-  auto add = [&](const Hypothesis& parent, int mode, double probability, double pending) {
-    if (probability > 0.0)
-      successors_.push_back({mode, parent.log_weight + std::log(probability), pending, parent.gaussian});
-  };
-  for (const Hypothesis& h : hypotheses_) {
-    if (command < 0) {
-      const auto row = model_.model.no_command_transition.row(h.mode);
-      for (int to = 0; to < row.size(); ++to) add(h, to, row[to], 0.0);
-      continue;
-    }
-    const bool pending = new_run || h.pending == 1.0;
-    if (!pending) {
-      add(h, h.mode, 1.0, 0.0);
-      continue;
-    }
-    add(h, h.mode, 1.0 - hazard, 1.0);  // the outcome is still to come
-    const Eigen::MatrixXd& T = model_.model.transitions[command];
-    for (int to = 0; to < T.cols(); ++to) add(h, to, hazard * T(h.mode, to), 0.0);
-  }
+  for (const Hypothesis& h : hypotheses_)
+    visit_flagged_successors(model_.model, step, h.mode, h.pending == 1.0,
+                             [&](int to, bool pending, double probability) {
+                               successors_.push_back({to, h.log_weight + std::log(probability),
+                                                      pending ? 1.0 : 0.0, h.gaussian});
+                             });
   if (successors_.size() > max_hypotheses_)
     throw std::length_error("exact estimator: " + std::to_string(successors_.size()) +
                             " mode trajectories exceed the limit of " +

@@ -9,7 +9,8 @@ namespace handover {
 
 class ExactEstimator final : public HybridEstimator {
  public:
-  explicit ExactEstimator(const DiscreteModel& model, size_t max_hypotheses = 200000);
+  explicit ExactEstimator(const DiscreteModel& model, bool fixed_size_blocks = true,
+                          size_t max_hypotheses = 200000);
   std::string name() const override { return "exact"; }
 
  private:

@@ -20,4 +20,14 @@ void kalman_predict(BlockGaussian& gaussian, const BlockMatrix& Ad, const BlockV
 double kalman_update(BlockGaussian& gaussian, const BlockVector& observation, const BlockMatrix& C,
                      const BlockMatrix& R);
 
+// The same two steps with the block's sizes known at compile time (Eigen::Dynamic: any size up to
+// the capacity). Instantiated for <Dynamic, Dynamic> (the functions above) and <2, 2> (one axis
+// of position and velocity, observed): the estimators' fast path for such blocks.
+template <int States, int Observations>
+void kalman_predict_sized(BlockGaussian& gaussian, const BlockMatrix& Ad, const BlockVector& forcing,
+                          const BlockMatrix& Qd);
+template <int States, int Observations>
+double kalman_update_sized(BlockGaussian& gaussian, const BlockVector& observation,
+                           const BlockMatrix& C, const BlockMatrix& R);
+
 }  // namespace handover

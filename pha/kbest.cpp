@@ -2,62 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
 namespace handover {
 
-KBestEstimator::KBestEstimator(const DiscreteModel& model, int k) : HybridEstimator(model), k_(k) {
-  if (k < 1) throw std::invalid_argument("k must be at least 1");
-  const size_t capacity = static_cast<size_t>(k) * model.model.mode_count();
+KBestEstimator::KBestEstimator(const DiscreteModel& model, const KBestOptions& options)
+    : HybridEstimator(model, options.fixed_size_blocks), k_(options.k) {
+  if (k_ < 1) throw std::invalid_argument("k must be at least 1");
+  const int modes = model.model.mode_count();
+  if (options.merge_history_steps) {
+    if (*options.merge_history_steps < 0)
+      throw std::invalid_argument("merge history must be at least 0 steps");
+    merge_modulus_ = 1;
+    for (int i = 0; i <= *options.merge_history_steps; ++i) {
+      if (merge_modulus_ > std::numeric_limits<uint64_t>::max() / modes)
+        throw std::invalid_argument("merge history of " +
+                                    std::to_string(*options.merge_history_steps) +
+                                    " steps does not fit a 64-bit key");
+      merge_modulus_ *= modes;
+    }
+  }
+  const size_t capacity = static_cast<size_t>(k_) * modes;
   hypotheses_.reserve(capacity);
   successors_.reserve(capacity);
   log_weights_.reserve(capacity);
   order_.reserve(capacity);
+  components_.reserve(capacity);
 }
 
 void KBestEstimator::do_initialise(const HybridGaussian& gaussian, double) {
-  hypotheses_.clear();
+  successors_.clear();
   const Eigen::VectorXd& prior = model_.model.initial_mode_probabilities;
   for (int mode = 0; mode < prior.size(); ++mode)
-    if (prior[mode] > 0.0) hypotheses_.push_back({mode, std::log(prior[mode]), 0.0, gaussian});
+    if (prior[mode] > 0.0)
+      successors_.push_back({mode, std::log(prior[mode]), 0.0, gaussian, static_cast<uint64_t>(mode)});
   // The prior's modes are equally likely to have produced the first observation.
-  if (static_cast<int>(hypotheses_.size()) > k_) {
-    std::partial_sort(hypotheses_.begin(), hypotheses_.begin() + k_, hypotheses_.end(),
-                      [](const Hypothesis& a, const Hypothesis& b) { return a.log_weight > b.log_weight; });
-    hypotheses_.resize(k_);
-  }
-  log_weights_.clear();
-  for (const Hypothesis& h : hypotheses_) log_weights_.push_back(h.log_weight);
-  const double total = log_sum_exp(log_weights_.data(), log_weights_.size());
-  for (Hypothesis& h : hypotheses_) h.log_weight -= total;
-  summarise(hypotheses_, 1.0);
+  log_weights_.resize(successors_.size());
+  for (size_t i = 0; i < successors_.size(); ++i) log_weights_[i] = successors_[i].log_weight;
+  keep_best(log_sum_exp(log_weights_.data(), log_weights_.size()));
 }
 
 void KBestEstimator::do_step(int command) {
-  const bool new_run = clock_.advance(command);
-  const double hazard = clock_.hazard();
+  const StepCommand step = clock_.advance(command);
+  const uint64_t modes = static_cast<uint64_t>(model_.model.mode_count());
   successors_.clear();
-  auto add = [&](const Hypothesis& parent, int mode, double probability, double pending) {
-    successors_.push_back({mode, parent.log_weight + std::log(probability), pending, parent.gaussian});
-  };
-  for (const Hypothesis& h : hypotheses_) {
-    if (command < 0) {
-      const auto row = model_.model.no_command_transition.row(h.mode);
-      for (int to = 0; to < row.size(); ++to)
-        if (row[to] > 0.0) add(h, to, row[to], 0.0);
-      continue;
-    }
-    const Eigen::MatrixXd& T = model_.model.transitions[command];
-    const double pending = new_run ? 1.0 : h.pending;
-    const double happens_now = pending * hazard;
-    // Staying covers: the outcome happens now and is "stay", it is still to come, or it came.
-    const double stay = 1.0 - happens_now * (1.0 - T(h.mode, h.mode));
-    if (stay > 0.0) add(h, h.mode, stay, pending * (1.0 - hazard) / stay);
-    if (happens_now > 0.0)
-      for (int to = 0; to < T.cols(); ++to)
-        if (to != h.mode && T(h.mode, to) > 0.0) add(h, to, happens_now * T(h.mode, to), 0.0);
-  }
+  for (const Hypothesis& h : hypotheses_)
+    visit_carried_successors(model_.model, step, h.mode, h.pending,
+                             [&](int to, double probability, double pending) {
+                               const uint64_t recent =
+                                   merge_modulus_ ? (h.recent_modes * modes + to) % merge_modulus_ : 0;
+                               successors_.push_back({to, h.log_weight + std::log(probability),
+                                                      pending, h.gaussian, recent});
+                             });
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) {
     Hypothesis& s = successors_[i];
@@ -65,9 +63,59 @@ void KBestEstimator::do_step(int command) {
     log_weights_[i] = s.log_weight;
   }
   const double total = log_sum_exp(log_weights_.data(), log_weights_.size());
+  if (merge_modulus_) merge_shared_histories();
+  keep_best(total);
+}
+
+// Each group of successors with the same recent modes becomes its first member, carrying the
+// group's weight, its moment-matched Gaussian and its pending probability; the rest get weight 0.
+void KBestEstimator::merge_shared_histories() {
   order_.resize(successors_.size());
   std::iota(order_.begin(), order_.end(), 0);
-  const size_t kept = std::min<size_t>(k_, successors_.size());
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    const uint64_t ka = successors_[a].recent_modes, kb = successors_[b].recent_modes;
+    return ka != kb ? ka < kb : a < b;
+  });
+  for (size_t first = 0; first < order_.size();) {
+    size_t end = first + 1;
+    while (end < order_.size() &&
+           successors_[order_[end]].recent_modes == successors_[order_[first]].recent_modes)
+      ++end;
+    if (end - first > 1) {
+      double largest = -std::numeric_limits<double>::infinity();
+      for (size_t i = first; i < end; ++i) largest = std::max(largest, successors_[order_[i]].log_weight);
+      if (std::isfinite(largest)) {
+        components_.clear();
+        double weight_sum = 0.0, pending_sum = 0.0;
+        for (size_t i = first; i < end; ++i) {
+          const Hypothesis& s = successors_[order_[i]];
+          const double w = std::exp(s.log_weight - largest);
+          components_.push_back({w, &s.gaussian});
+          weight_sum += w;
+          pending_sum += w * s.pending;
+        }
+        moment_match(components_, model_.blocks.size(), merged_);
+        Hypothesis& kept = successors_[order_[first]];
+        kept.gaussian = merged_;
+        kept.log_weight = largest + std::log(weight_sum);
+        kept.pending = pending_sum / weight_sum;
+        for (size_t i = first + 1; i < end; ++i)
+          successors_[order_[i]].log_weight = -std::numeric_limits<double>::infinity();
+      }
+    }
+    first = end;
+  }
+  for (size_t i = 0; i < successors_.size(); ++i) log_weights_[i] = successors_[i].log_weight;
+}
+
+// Keeps the k heaviest successors of nonzero weight, renormalised; the captured mass is their
+// share of `total_log_weight`, the weight of all successors.
+void KBestEstimator::keep_best(double total_log_weight) {
+  order_.resize(successors_.size());
+  std::iota(order_.begin(), order_.end(), 0);
+  const size_t live = static_cast<size_t>(std::count_if(
+      log_weights_.begin(), log_weights_.end(), [](double w) { return std::isfinite(w); }));
+  const size_t kept = std::min<size_t>(k_, std::max<size_t>(live, 1));
   // Ties broken by index, so the kept set never depends on the sort's internals.
   std::partial_sort(order_.begin(), order_.begin() + kept, order_.end(), [&](int a, int b) {
     return log_weights_[a] != log_weights_[b] ? log_weights_[a] > log_weights_[b] : a < b;
@@ -77,7 +125,7 @@ void KBestEstimator::do_step(int command) {
   for (size_t i = 0; i < kept; ++i) log_weights_[i] = hypotheses_[i].log_weight;
   const double kept_total = log_sum_exp(log_weights_.data(), kept);
   for (Hypothesis& h : hypotheses_) h.log_weight -= kept_total;
-  summarise(hypotheses_, std::exp(kept_total - total));
+  summarise(hypotheses_, std::exp(kept_total - total_log_weight));
 }
 
 }  // namespace handover

@@ -1,5 +1,6 @@
 #include "pha/trace_estimation.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "core/atomic_file.hpp"
@@ -78,7 +79,8 @@ EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std:
   return inputs;
 }
 
-std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& in) {
+std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& in,
+                                        double* step_seconds) {
   std::vector<EstimateRow> rows;
   rows.reserve(in.times_s.size());
   auto record = [&](size_t k) {
@@ -90,7 +92,10 @@ std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const Estima
   Eigen::VectorXd held(in.inputs.rows());
   for (size_t k = 1; k < in.times_s.size(); ++k) {
     held = 0.5 * (in.inputs.col(k - 1) + in.inputs.col(k));
+    const auto start = std::chrono::steady_clock::now();
     estimator.step(in.commands[k - 1], held, in.observations.col(k));
+    if (step_seconds)
+      *step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     record(k);
   }
   return rows;

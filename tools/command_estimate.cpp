@@ -17,7 +17,7 @@ struct EstimateOptions {
   std::string output;
   std::string model = shipped_config("pha_model.yaml");
   std::optional<double> mass_kg;
-  int k = 20;
+  EstimatorOptions estimator_options;
   std::string estimator = "kbest";
   std::string summary;
 };
@@ -55,10 +55,15 @@ void add_estimate_command(CLI::App& app) {
   command->add_option("--mass", options->mass_kg,
                       "Object mass in kg known to the estimator (overrides the model's)")
       ->check(CLI::Range(0.0, 100.0));
-  command->add_option("--k", options->k, "Mode trajectories kept by k-best")
+  command->add_option("--k", options->estimator_options.k, "Mode trajectories kept by k-best")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  command->add_option("--estimator", options->estimator, "Estimator: kbest, exact")
+  command->add_option("--estimator", options->estimator,
+                      "Estimator: kbest, kbest-merge, imm, gpb2, exact")
+      ->capture_default_str();
+  command->add_option("--merge-history", options->estimator_options.merge_history_steps,
+                      "kbest-merge: earlier modes two trajectories must share to be merged")
+      ->check(CLI::Range(0, 39))
       ->capture_default_str();
   command->add_option("--summary", options->summary, "Also write the score as JSON here");
   command->callback([options] {
@@ -66,11 +71,13 @@ void add_estimate_command(CLI::App& app) {
     const DiscreteModel discrete = discretise(model);
     const Trace trace = read_trace(options->trace);
     const EstimatorInputs inputs = bind_trace(model, trace, options->trace);
-    auto estimator = make_estimator(options->estimator, discrete, options->k);
+    auto estimator = make_estimator(options->estimator, discrete, options->estimator_options);
     const std::vector<EstimateRow> rows = estimate_trace(*estimator, inputs);
     write_estimates(model, rows, options->output);
     std::cout << "Estimated " << rows.size() << " steps with " << estimator->name()
-              << (options->estimator == "kbest" ? " (k = " + std::to_string(options->k) + ")" : "")
+              << (options->estimator.starts_with("kbest")
+                    ? " (k = " + std::to_string(options->estimator_options.k) + ")"
+                    : "")
               << "; estimates written to " << options->output << ".\n";
     if (!trace.has_true_mode()) {
       std::cout << "The trace has no true mode column; nothing to score.\n";

@@ -8,6 +8,40 @@
 #include "tools/config_paths.hpp"
 
 namespace handover::cli {
+namespace {
+
+// --estimator all: every comparison variant on the same seeded trials, with step times.
+void run_comparison(const Plant& plant, double period, const TaskConfig& tasks,
+                    const std::string& model_path, const Fig14Options& options,
+                    const std::string& output, const std::string& plant_name) {
+  const std::vector<EstimatorVariant> variants = comparison_variants(options.estimator_options);
+  const std::vector<Fig14Summary> summaries =
+      run_fig14_variants(plant, period, tasks, model_path, options, variants);
+  nlohmann::json json;
+  json["plant"] = plant_name;
+  json["threads"] = options.threads;
+  json["variants"] = nlohmann::json::array();
+  for (size_t v = 0; v < variants.size(); ++v) {
+    Fig14Options variant_options = options;
+    variant_options.estimator = variants[v].estimator;
+    variant_options.estimator_options = variants[v].options;
+    nlohmann::json entry = summaries[v].to_json(variant_options);
+    entry["label"] = variants[v].label;
+    entry["microseconds_per_step"] = summaries[v].microseconds_per_step();
+    json["variants"].push_back(entry);
+  }
+  AtomicFile file(output);
+  file.stream() << json.dump(2) << '\n';
+  file.commit();
+  std::cout << "Estimators on the " << plant_name << " plant, " << options.trials
+            << " trials per cell (the same trials for each), "
+            << (options.threads == 1 ? "one thread" : "threads: " + std::to_string(options.threads))
+            << ":\n"
+            << comparison_table(variants, summaries) << "\nWall time " << summaries.front().wall_time_s
+            << " s; written to " << output << ".\n";
+}
+
+}  // namespace
 
 void add_fig14_command(CLI::App& app) {
   auto options = std::make_shared<Fig14Options>();
@@ -26,9 +60,15 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("--masses", options->masses_kg, "Object masses in kg")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  command->add_option("--estimator", options->estimator, "Estimator: kbest, exact")
+  command->add_option("--estimator", options->estimator,
+                      "Estimator: kbest, kbest-merge, imm, gpb2, exact; all: an accuracy-versus-cost table "
+                      "of kbest (k = 1, 5, 20, 100), kbest-merge, imm and gpb2 on the same trials")
       ->capture_default_str();
-  command->add_option("--k", options->k, "Mode trajectories kept by k-best")
+  command->add_option("--merge-history", options->estimator_options.merge_history_steps,
+                      "kbest-merge: earlier modes two trajectories must share to be merged")
+      ->check(CLI::Range(0, 39))
+      ->capture_default_str();
+  command->add_option("--k", options->estimator_options.k, "Mode trajectories kept by k-best")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   command->add_option("--threads", options->threads, "Worker threads (0: all cores)")
@@ -43,6 +83,11 @@ void add_fig14_command(CLI::App& app) {
   command->callback([=] {
     const TaskConfig tasks = TaskConfig::load(*task_path);
     const PlantChoice choice = make_plant(*plant_name, *plant_config);
+    if (options->estimator == "all") {
+      run_comparison(*choice.plant, choice.sample_period_s, tasks, *model_path, *options, *output,
+                     *plant_name);
+      return;
+    }
     const Fig14Summary summary =
         run_fig14(*choice.plant, choice.sample_period_s, tasks, *model_path, *options);
     AtomicFile file(*output);
@@ -51,7 +96,7 @@ void add_fig14_command(CLI::App& app) {
     file.stream() << json.dump(2) << '\n';
     file.commit();
     std::cout << "Fig. 14 on the " << *plant_name << " plant, " << options->trials
-              << " trials per cell, " << options->estimator << " (k = " << options->k
+              << " trials per cell, " << options->estimator << " (k = " << options->estimator_options.k
               << "): mean % of steps with MAP mode != true mode ["
               << options->confidence * 100 << " % interval]\n"
               << summary.table() << "Wall time " << summary.wall_time_s << " s; written to "

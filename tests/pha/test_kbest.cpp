@@ -2,32 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
-
+#include "handover_window.hpp"
 #include "pha/exact.hpp"
-#include "pha/trace_estimation.hpp"
-#include "plants/endpoint/endpoint_plant.hpp"
-
-// Counts heap allocations while a test asks for it: estimator steps must make none.
-namespace {
-long allocations_seen = 0;
-bool counting_allocations = false;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting_allocations) ++allocations_seen;
-  if (void* memory = std::malloc(size ? size : 1)) return memory;
-  throw std::bad_alloc();
-}
-void operator delete(void* memory) noexcept { std::free(memory); }
-void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
 
 namespace handover {
 namespace {
-
-// Keeps the probe allocation from being optimised away.
-void keep_alive(std::vector<double>& values) { asm volatile("" : : "g"(values.data()) : "memory"); }
 
 const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
@@ -45,7 +24,7 @@ TEST(KBest, Table1HoldsForEveryRowWithUninformativeObservations) {
       model.initial_mode_probabilities.setZero();
       model.initial_mode_probabilities[from] = 1.0;
       const DiscreteModel discrete = discretise(model);
-      KBestEstimator estimator(discrete, 100);
+      KBestEstimator estimator(discrete, KBestOptions{.k = 100});
       const Eigen::VectorXd y = Eigen::VectorXd::Constant(6, 0.4), u = y;
       estimator.initialise(y);
       for (int k = 0; k < model.command_window_steps; ++k) estimator.step(command, u, y);
@@ -56,21 +35,12 @@ TEST(KBest, Table1HoldsForEveryRowWithUninformativeObservations) {
     }
 }
 
-// The part of a simulated trace that holds WAM2-CLOSE and WAM1-OPEN, 33.0 s to 37.5 s.
-EstimatorInputs handover_window(const PhaModel& model, const std::string& scenario, uint64_t trial) {
-  const TaskConfig tasks = TaskConfig::load(kConfigDir + "/task.yaml");
-  const EndpointPlant plant(EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml"));
-  Trace trace = simulate(plant, tasks.task(scenario), {1.175, 11, trial}, 0.1);
-  trace.samples = std::vector<TraceSample>(trace.samples.begin() + 330, trace.samples.begin() + 376);
-  return bind_trace(model, trace, "window");
-}
-
 TEST(KBest, WithEnoughSlotsEqualsTheExactPosterior) {
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
   const DiscreteModel discrete = discretise(model);
   for (const std::string scenario : {"transfer", "slipped"}) {
     const EstimatorInputs inputs = handover_window(model, scenario, 0);
-    KBestEstimator kbest(discrete, 100000);
+    KBestEstimator kbest(discrete, KBestOptions{.k = 100000});
     ExactEstimator exact(discrete);
     const auto a = estimate_trace(kbest, inputs), b = estimate_trace(exact, inputs);
     for (size_t k = 0; k < a.size(); ++k) {
@@ -91,7 +61,7 @@ TEST(KBest, SmallKAgreesWithExactOnTheMapMode) {
   for (const std::string scenario : {"transfer", "missed", "stuck", "slipped"})
     for (uint64_t trial = 0; trial < 5; ++trial) {
       const EstimatorInputs inputs = handover_window(model, scenario, trial);
-      KBestEstimator kbest(discrete, 20);
+      KBestEstimator kbest(discrete, KBestOptions{.k = 20});
       ExactEstimator exact(discrete);
       const auto a = estimate_trace(kbest, inputs), b = estimate_trace(exact, inputs);
       for (size_t k = 0; k < a.size(); ++k) {
@@ -105,40 +75,71 @@ TEST(KBest, SmallKAgreesWithExactOnTheMapMode) {
   EXPECT_EQ(disagreements, 0) << "of " << steps << " steps";
 }
 
-TEST(KBest, StepsAllocateNoMemoryAfterConstruction) {
-  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
-  const DiscreteModel discrete = discretise(model);
-  const EstimatorInputs inputs = handover_window(model, "transfer", 0);
-  KBestEstimator kbest(discrete, 20);
-  kbest.initialise(inputs.observations.col(0));
-  Eigen::VectorXd held(inputs.inputs.rows());
-  counting_allocations = true;
-  {
-    std::vector<double> probe(16);  // the counter itself works
-    keep_alive(probe);
-  }
-  ASSERT_GE(allocations_seen, 1);
-  allocations_seen = 0;
-  for (long k = 1; k < inputs.observations.cols(); ++k) {
-    held = 0.5 * (inputs.inputs.col(k - 1) + inputs.inputs.col(k));
-    kbest.step(inputs.commands[k - 1], held, inputs.observations.col(k));
-  }
-  counting_allocations = false;
-  EXPECT_EQ(allocations_seen, 0);
-  EXPECT_EQ(kbest.estimate().hypotheses, 20);
-}
-
 TEST(KBest, KEqualOneKeepsOneTrajectoryAndReportsLostMass) {
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
   const DiscreteModel discrete = discretise(model);
   const EstimatorInputs inputs = handover_window(model, "transfer", 0);
-  KBestEstimator kbest(discrete, 1);
+  KBestEstimator kbest(discrete, KBestOptions{.k = 1});
   const auto rows = estimate_trace(kbest, inputs);
   double smallest = 1.0;
   for (const EstimateRow& row : rows) smallest = std::min(smallest, row.captured_mass);
   EXPECT_LT(smallest, 0.999);
   EXPECT_EQ(kbest.estimate().hypotheses, 1);
-  EXPECT_THROW(KBestEstimator(discrete, 0), std::invalid_argument);
+  EXPECT_THROW(KBestEstimator(discrete, KBestOptions{.k = 0}), std::invalid_argument);
+}
+
+// A history reaching back past the first command never merges two trajectories: kbest-merge is then k-best.
+TEST(KBest, MergeWithAHistoryLongerThanTheHorizonEqualsUnprunedKBest) {
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  for (const std::string scenario : {"transfer", "slipped"}) {
+    const EstimatorInputs inputs = handover_window(model, scenario, 1);
+    // Trajectories part at the sample after the first command (sample f + 1); at the last
+    // sample N − 1 the key's 40 modes reach back to sample N − 40, so N − 40 ≤ f + 1 is needed.
+    const auto first_command = std::find_if(inputs.commands.begin(), inputs.commands.end(),
+                                            [](int c) { return c >= 0; });
+    ASSERT_GE(first_command - inputs.commands.begin() + 41, std::ssize(inputs.commands));
+    KBestEstimator kbest(discrete, KBestOptions{.k = 100000});
+    KBestEstimator merge(discrete, KBestOptions{.k = 100000, .merge_history_steps = 39});
+    EXPECT_EQ(merge.name(), "kbest-merge");
+    const auto a = estimate_trace(kbest, inputs), b = estimate_trace(merge, inputs);
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_LE((a[k].mode_probabilities - b[k].mode_probabilities).cwiseAbs().maxCoeff(), 1e-12)
+          << scenario << " step " << k;
+      EXPECT_LE((a[k].state_mean - b[k].state_mean).cwiseAbs().maxCoeff(), 1e-12);
+    }
+    EXPECT_EQ(kbest.estimate().hypotheses, merge.estimate().hypotheses);
+  }
+}
+
+// With a short history, trajectories that agree on their last modes are one hypothesis: after
+// a quiet spell there is at most one per mode, and nothing is pruned.
+TEST(KBest, MergeWithAShortHistoryKeepsOneHypothesisPerModeWhenQuiet) {
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  const EstimatorInputs inputs = handover_window(model, "transfer", 0);
+  KBestEstimator merge(discrete, KBestOptions{.k = 20, .merge_history_steps = 2});
+  const auto rows = estimate_trace(merge, inputs);
+  EXPECT_LE(merge.estimate().hypotheses, model.mode_count());
+  for (const EstimateRow& row : rows) EXPECT_NEAR(row.captured_mass, 1.0, 1e-12);
+}
+
+// The fixed-size 2-state arithmetic is the plain path computed faster, on whole seeded traces.
+TEST(KBest, FastPathEqualsPlainPath) {
+  for (const std::string scenario : {"transfer", "slipped"}) {
+    const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+    const DiscreteModel discrete = discretise(model);
+    const EstimatorInputs inputs = bind_trace(model, simulated_trace(scenario, 1.175, 3), "trace");
+    KBestEstimator fast(discrete, KBestOptions{.k = 20, .fixed_size_blocks = true});
+    KBestEstimator plain(discrete, KBestOptions{.k = 20, .fixed_size_blocks = false});
+    const auto a = estimate_trace(fast, inputs), b = estimate_trace(plain, inputs);
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_LE((a[k].mode_probabilities - b[k].mode_probabilities).cwiseAbs().maxCoeff(), 1e-12)
+          << scenario << " step " << k;
+      EXPECT_LE((a[k].state_mean - b[k].state_mean).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_NEAR(a[k].captured_mass, b[k].captured_mass, 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,101 @@
+#include "pha/estimator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "handover_window.hpp"
+
+// Counts heap allocations while a test asks for it: estimator steps must make none.
+namespace {
+long allocations_seen = 0;
+bool counting_allocations = false;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (counting_allocations) ++allocations_seen;
+  if (void* memory = std::malloc(size ? size : 1)) return memory;
+  throw std::bad_alloc();
+}
+void operator delete(void* memory) noexcept { std::free(memory); }
+void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
+
+namespace handover {
+namespace {
+
+// Keeps the probe allocation from being optimised away.
+void keep_alive(std::vector<double>& values) { asm volatile("" : : "g"(values.data()) : "memory"); }
+
+const std::string kConfigDir = HANDOVER_CONFIG_DIR;
+// The estimators that run a whole trace (exact is for short horizons and grows its storage).
+const std::vector<std::string> kBoundedEstimators = {"kbest", "kbest-merge", "imm", "gpb2"};
+
+TEST(Estimator, MakeEstimatorKnowsEveryNameAndRejectsOthers) {
+  const DiscreteModel discrete = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175));
+  for (const char* name : kEstimatorNames) EXPECT_EQ(make_estimator(name, discrete)->name(), name);
+  EXPECT_THROW(make_estimator("particle", discrete), std::invalid_argument);
+}
+
+// MODEL.md's requirement on the command windows: with uninformative observations (every mode
+// given the same dynamics) the mode probabilities after a window equal Table 1's row.
+TEST(Estimator, EveryEstimatorHoldsTable1WithUninformativeObservations) {
+  for (const char* name : kEstimatorNames)
+    for (int command = 0; command < 4; ++command)
+      for (int from = 0; from < 3; ++from) {
+        PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05);
+        for (ModeDynamics& d : model.dynamics) d = model.dynamics[0];
+        model.initial_mode_probabilities.setZero();
+        model.initial_mode_probabilities[from] = 1.0;
+        const DiscreteModel discrete = discretise(model);
+        auto estimator = make_estimator(name, discrete, {.k = 100});
+        const Eigen::VectorXd y = Eigen::VectorXd::Constant(6, 0.4), u = y;
+        estimator->initialise(y);
+        for (int k = 0; k < model.command_window_steps; ++k) estimator->step(command, u, y);
+        for (int k = 0; k < 5; ++k) estimator->step(-1, u, y);
+        const Eigen::VectorXd expected = model.transitions[command].row(from).transpose();
+        EXPECT_LE((estimator->estimate().mode_probabilities - expected).cwiseAbs().maxCoeff(), 1e-12)
+            << name << ": " << model.commands[command] << " from " << model.modes[from];
+      }
+}
+
+TEST(Estimator, EveryEstimatorsModeMarginalsSumToOne) {
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  for (const char* name : kEstimatorNames)
+    for (const std::string scenario : {"transfer", "missed", "stuck", "slipped"}) {
+      auto estimator = make_estimator(name, discrete, {.k = 5});
+      for (const EstimateRow& row : estimate_trace(*estimator, handover_window(model, scenario, 2))) {
+        EXPECT_NEAR(row.mode_probabilities.sum(), 1.0, 1e-12) << name << ' ' << scenario;
+        EXPECT_GE(row.mode_probabilities.minCoeff(), 0.0);
+      }
+    }
+}
+
+TEST(Estimator, StepsAllocateNoMemoryAfterConstruction) {
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  const EstimatorInputs inputs = handover_window(model, "transfer", 0);
+  for (const std::string& name : kBoundedEstimators) {
+    auto estimator = make_estimator(name, discrete, {.k = 20});
+    estimator->initialise(inputs.observations.col(0));
+    Eigen::VectorXd held(inputs.inputs.rows());
+    allocations_seen = 0;
+    counting_allocations = true;
+    {
+      std::vector<double> probe(16);  // the counter itself works
+      keep_alive(probe);
+    }
+    ASSERT_GE(allocations_seen, 1);
+    allocations_seen = 0;
+    for (long k = 1; k < inputs.observations.cols(); ++k) {
+      held = 0.5 * (inputs.inputs.col(k - 1) + inputs.inputs.col(k));
+      estimator->step(inputs.commands[k - 1], held, inputs.observations.col(k));
+    }
+    counting_allocations = false;
+    EXPECT_EQ(allocations_seen, 0) << name;
+  }
+}
+
+}  // namespace
+}  // namespace handover
