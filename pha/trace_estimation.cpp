@@ -1,6 +1,7 @@
 #include "pha/trace_estimation.hpp"
 
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 
 #include "core/atomic_file.hpp"
@@ -79,8 +80,7 @@ EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std:
   return inputs;
 }
 
-std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& in,
-                                        double* step_seconds) {
+std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& in) {
   std::vector<EstimateRow> rows;
   rows.reserve(in.times_s.size());
   auto record = [&](size_t k) {
@@ -92,13 +92,26 @@ std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const Estima
   Eigen::VectorXd held(in.inputs.rows());
   for (size_t k = 1; k < in.times_s.size(); ++k) {
     held = 0.5 * (in.inputs.col(k - 1) + in.inputs.col(k));
-    const auto start = std::chrono::steady_clock::now();
     estimator.step(in.commands[k - 1], held, in.observations.col(k));
-    if (step_seconds)
-      *step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     record(k);
   }
   return rows;
+}
+
+double time_steps(HybridEstimator& estimator, const EstimatorInputs& in) {
+  auto thread_seconds = [] {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+  };
+  estimator.initialise(in.observations.col(0));
+  Eigen::VectorXd held(in.inputs.rows());
+  const double start = thread_seconds();
+  for (size_t k = 1; k < in.times_s.size(); ++k) {
+    held = 0.5 * (in.inputs.col(k - 1) + in.inputs.col(k));
+    estimator.step(in.commands[k - 1], held, in.observations.col(k));
+  }
+  return (thread_seconds() - start) / static_cast<double>(in.times_s.size() - 1);
 }
 
 void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows,

@@ -30,10 +30,12 @@ struct EstimateRow {
 };
 
 // Initialises on the first sample, then steps once per later sample, the command of the step's
-// first sample and the mean of its two inputs held over the step. `step_seconds`, when given,
-// receives the time spent inside the estimator's steps (not in recording rows).
-std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& inputs,
-                                        double* step_seconds = nullptr);
+// first sample and the mean of its two inputs held over the step.
+std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const EstimatorInputs& inputs);
+
+// The same steps, recording nothing: this thread's CPU seconds per step (immune to other
+// processes sharing the core, unlike a wall clock).
+double time_steps(HybridEstimator& estimator, const EstimatorInputs& inputs);
 
 // est.csv: time,map_mode,p_<mode>...,<state names>...,captured_mass (written atomically).
 void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows,

@@ -36,18 +36,20 @@ struct TrialResult {
 };
 
 // One simulated trial, estimated by every variant: results[v] for variant v.
+// `timed`: replay each estimator once more, recording nothing, for its CPU time per step.
 void run_trial(const Plant& plant, double period, const Task& task, const PhaModel& model,
                const DiscreteModel& discrete, const std::vector<EstimatorVariant>& variants,
-               double mass, uint64_t seed, uint64_t trial, TrialResult* results) {
+               bool timed, double mass, uint64_t seed, uint64_t trial, TrialResult* results) {
   const Trace trace = simulate(plant, task, {mass, seed, trial}, period);
   const EstimatorInputs inputs = bind_trace(model, trace, "simulated trace");
   for (size_t v = 0; v < variants.size(); ++v) {
     auto estimator = make_estimator(variants[v].estimator, discrete, variants[v].options);
     TrialResult& result = results[v];
-    const EstimateScore score = score_estimates(estimate_trace(*estimator, inputs, &result.estimator_seconds),
-                                                inputs.true_modes, model.mode_count());
+    const EstimateScore score =
+        score_estimates(estimate_trace(*estimator, inputs), inputs.true_modes, model.mode_count());
     result.error_percent = score.map_error_percent;
     result.steps = static_cast<long>(inputs.times_s.size()) - 1;
+    if (timed) result.estimator_seconds = result.steps * time_steps(*estimator, inputs);
     int detected = 0;
     for (const TransitionDelay& d : score.delays) {
       if (d.delay_s) result.mean_delay_s += *d.delay_s, ++detected;
@@ -115,7 +117,8 @@ std::vector<Fig14Summary> run_fig14_variants(const Plant& plant, double period,
   tbb::parallel_for(size_t{0}, setups.size() * trials, [&](size_t i) {
     const size_t c = i / trials, trial = i % trials;
     const CellSetup& s = setups[c];
-    run_trial(plant, period, s.task, *s.model, *s.discrete, variants, summaries[0].cells[c].mass_kg,
+    run_trial(plant, period, s.task, *s.model, *s.discrete, variants, variants.size() > 1,
+              summaries[0].cells[c].mass_kg,
               s.seed, trial, &results[i * count]);
   });
   const double wall_time_s =

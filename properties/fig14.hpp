@@ -28,7 +28,7 @@ struct Fig14Cell {
   std::vector<double> error_percent;          // per trial, in trial order
   std::vector<double> mean_detection_delay_s; // per trial, mean over its detected transitions
   int undetected_transitions = 0;
-  double estimator_seconds = 0.0;  // inside estimator steps, summed over the trials
+  double estimator_seconds = 0.0;  // thread CPU time in estimator steps (comparisons only)
   long estimator_steps = 0;
   double mean_error_percent = 0.0;
   double interval_low = 0.0, interval_high = 0.0;  // confidence interval of the mean
@@ -38,7 +38,7 @@ struct Fig14Summary {
   std::vector<Fig14Cell> cells;
   double wall_time_s = 0.0;
   std::string table() const;  // scenarios as rows, masses as columns
-  double microseconds_per_step() const;  // estimator steps only, over all cells
+  double microseconds_per_step() const;  // thread CPU time per estimator step, over all cells
   nlohmann::json to_json(const Fig14Options& options) const;
 };
 
@@ -60,7 +60,7 @@ Fig14Summary run_fig14(const Plant& plant, double sample_period_s, const TaskCon
 
 // The same trials (simulated once each) for every variant; options.estimator and
 // options.estimator_options are ignored. Each trial's estimators run one after another on one
-// thread, so with options.threads = 1 the step times are single-core times.
+// thread; each is replayed once more, recording nothing, for its thread CPU time per step.
 std::vector<Fig14Summary> run_fig14_variants(const Plant& plant, double sample_period_s,
                                              const TaskConfig& tasks, const std::string& model_path,
                                              const Fig14Options& options,
