@@ -1,5 +1,7 @@
 #include "pha/trace_estimation.hpp"
 
+#include <time.h>
+
 #include <cmath>
 
 #include "core/atomic_file.hpp"
@@ -85,6 +87,22 @@ std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const Estima
     record(k);
   }
   return rows;
+}
+
+double time_steps(HybridEstimator& estimator, const EstimatorInputs& in) {
+  auto thread_seconds = [] {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+  };
+  estimator.initialise(in.observations.col(0));
+  Eigen::VectorXd held(in.inputs.rows());
+  const double start = thread_seconds();
+  for (size_t k = 1; k < in.times_s.size(); ++k) {
+    held = 0.5 * (in.inputs.col(k - 1) + in.inputs.col(k));
+    estimator.step(in.commands[k - 1], held, in.observations.col(k));
+  }
+  return (thread_seconds() - start) / static_cast<double>(in.times_s.size() - 1);
 }
 
 void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows,

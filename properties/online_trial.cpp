@@ -51,7 +51,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     throw std::invalid_argument("the task executive needs a model with modes [empty, WAM2, both]");
   Task task = scripted;
   TaskExecutive executive(scripted, period);
-  auto estimator = make_estimator(options.estimator, discrete, options.k);
+  auto estimator = make_estimator(options.estimator, discrete, options.estimator_options);
   auto state = plant.start(task, conditions);
 
   OnlineTrial trial;

@@ -22,7 +22,7 @@ std::string_view to_string(TaskOutcome outcome);
 
 struct OnlineTrialOptions {
   std::string estimator = "kbest";
-  int k = 20;
+  EstimatorOptions estimator_options;
 };
 
 struct OnlineTrial {

@@ -98,7 +98,7 @@ void add_simulate_command(CLI::App& app) {
     // The estimator, like the paper's, knows the mass of the object it is handed.
     const DiscreteModel model = discretise(PhaModel::load(options->model, options->mass_kg));
     OnlineTrialOptions trial_options;
-    trial_options.k = options->k;
+    trial_options.estimator_options.k = options->k;
     const OnlineTrial trial =
         run_online_trial(*choice.plant, choice.sample_period_s, task, model,
                          {options->mass_kg, options->seed, options->trial}, trial_options);

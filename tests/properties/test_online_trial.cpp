@@ -27,7 +27,8 @@ TEST_F(OnlineTrialTest, EstimatorInTheLoopEqualsOfflineOnTheRecordedTrace) {
   const OnlineTrial trial = run("slipped", ExecutiveOptions::Policy::estimate_driven, 1.175, 2);
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
   const DiscreteModel discrete = discretise(model);
-  KBestEstimator offline(discrete, 20);
+  auto offline_estimator = make_estimator("kbest", discrete);
+  HybridEstimator& offline = *offline_estimator;
   const auto rows = estimate_trace(offline, bind_trace(model, trial.trace, "recorded"));
   ASSERT_EQ(rows.size(), trial.estimates.size());
   for (size_t k = 0; k < rows.size(); ++k) {
