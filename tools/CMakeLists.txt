@@ -2,8 +2,28 @@ add_executable(handover
   main.cpp
   command_estimate.cpp
   command_fig14.cpp
+  command_plot.cpp
   command_simulate.cpp
   config_paths.cpp
+  run_process.cpp
 )
 target_link_libraries(handover PRIVATE handover::properties handover::plants handover::pha
   CLI11::CLI11)
+
+# Plots are drawn by tools/plot/*.py with Debian's python3-matplotlib, so prefer the system
+# interpreter to any python3 earlier on PATH (pyenv, a venv) that may lack matplotlib.
+find_program(HANDOVER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH
+  DOC "Python 3 with matplotlib, for handover plot")
+find_program(HANDOVER_PYTHON python3 DOC "Python 3 with matplotlib, for handover plot")
+if(NOT HANDOVER_PYTHON)
+  set(HANDOVER_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with matplotlib" FORCE)
+endif()
+execute_process(COMMAND ${HANDOVER_PYTHON} -c "import matplotlib"
+  RESULT_VARIABLE matplotlib_missing OUTPUT_QUIET ERROR_QUIET)
+if(matplotlib_missing)
+  message(WARNING "${HANDOVER_PYTHON} cannot import matplotlib; 'handover plot' will fail until "
+    "it can (Debian: apt-get install python3-matplotlib)")
+endif()
+target_compile_definitions(handover PRIVATE
+  HANDOVER_PYTHON="${HANDOVER_PYTHON}"
+  HANDOVER_PLOT_DIR="${PROJECT_SOURCE_DIR}/tools/plot")

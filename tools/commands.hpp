@@ -7,5 +7,6 @@ namespace handover::cli {
 void add_simulate_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);
 void add_fig14_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 
 }  // namespace handover::cli

@@ -1,0 +1,187 @@
+// handover plot, run as a user runs it: the figures have their pixel sizes, and bad inputs give
+// one clear message, a non-zero exit and no PNG.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "support/temp_dir.hpp"
+#include "tools/run_process.hpp"
+
+namespace handover::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kData = HANDOVER_TEST_DATA_DIR;
+
+struct PixelSize {
+  uint32_t width = 0, height = 0;
+  bool operator==(const PixelSize&) const = default;
+};
+
+void PrintTo(const PixelSize& size, std::ostream* out) {
+  *out << size.width << "x" << size.height;
+}
+
+// Width and height from the PNG's IHDR chunk, which always comes first.
+std::optional<PixelSize> png_size(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::array<unsigned char, 24> header{};
+  if (!file.read(reinterpret_cast<char*>(header.data()), header.size())) return std::nullopt;
+  const std::array<unsigned char, 8> signature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!std::equal(signature.begin(), signature.end(), header.begin())) return std::nullopt;
+  if (std::string(header.begin() + 12, header.begin() + 16) != "IHDR") return std::nullopt;
+  auto big_endian = [&](int at) {
+    return uint32_t{header[at]} << 24 | uint32_t{header[at + 1]} << 16 |
+           uint32_t{header[at + 2]} << 8 | uint32_t{header[at + 3]};
+  };
+  return PixelSize{big_endian(16), big_endian(20)};
+}
+
+// Sets an environment variable for one test (the CLI's children inherit it).
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnvironment() { ::unsetenv(name_); }
+
+ private:
+  const char* name_;
+};
+
+class PlotCommand : public ::testing::Test {
+ protected:
+  ProcessResult plot(std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), {HANDOVER_CLI, "plot"});
+    return run_process(arguments);
+  }
+  // The command failed with a message containing each of `parts`, and wrote no PNG.
+  void expect_failure(const ProcessResult& result, const std::vector<std::string>& parts) {
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_EQ(result.error_output.rfind("handover: error: ", 0), 0u) << result.error_output;
+    for (const std::string& part : parts)
+      EXPECT_NE(result.error_output.find(part), std::string::npos)
+          << "'" << part << "' not in: " << result.error_output;
+    EXPECT_FALSE(fs::exists(output_)) << "a PNG was written despite the error";
+  }
+  // The test trace's header without `column`, and one short data row.
+  std::string write_trace_without(const std::string& column) {
+    std::ifstream in(kData + "/trace.csv");
+    std::string header;
+    std::getline(in, header);
+    header.erase(header.find(column + ","), column.size() + 1);
+    return directory_.write("no_" + column + ".csv", header + "\n0,1,2,3\n");
+  }
+
+  testing::TempDir directory_;
+  std::string output_ = directory_.file("out.png");
+};
+
+TEST_F(PlotCommand, DrawsARunWithItsEstimates) {
+  const ProcessResult result = plot({kData + "/trace.csv", kData + "/estimates.csv", "-o",
+                                     output_, "--title", "transfer, 2.05 kg"});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 1200}));
+}
+
+TEST_F(PlotCommand, DrawsATraceAloneAndAnSvgBesideIt) {
+  const ProcessResult result = plot({kData + "/trace.csv", "-o", output_, "--svg"});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 1200}));
+  EXPECT_TRUE(fs::exists(directory_.file("out.svg")));
+}
+
+TEST_F(PlotCommand, DrawsFig14FromSeveralFiles) {
+  const ProcessResult result = plot({kData + "/fig14.json", kData + "/fig14.json", "-o", output_});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{1000, 650}));
+}
+
+TEST_F(PlotCommand, DrawsACampaignWithRobustness) {
+  const ProcessResult result = plot({"campaign", kData + "/campaign", "-o", output_});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 700}));
+}
+
+TEST_F(PlotCommand, DrawsACampaignWithoutATrialLog) {
+  fs::create_directory(directory_.file("campaign"));
+  fs::copy_file(kData + "/campaign/summary.json", directory_.file("campaign/summary.json"));
+  const ProcessResult result = plot({"campaign", directory_.file("campaign"), "-o", output_});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 700}));
+}
+
+TEST_F(PlotCommand, RejectsAMissingInput) {
+  expect_failure(plot({directory_.file("absent.csv"), "-o", output_}),
+                 {"absent.csv", "does not exist"});
+}
+
+TEST_F(PlotCommand, NamesTheMissingColumnOfATrace) {
+  const std::string trace = write_trace_without("pos_y");
+  expect_failure(plot({trace, "-o", output_}), {trace, "missing column(s) pos_y"});
+}
+
+TEST_F(PlotCommand, NamesTheLineOfAnUnknownCommand) {
+  std::ifstream in(kData + "/trace.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  const size_t comma = row.rfind(',');
+  const std::string bad_row = row.substr(0, row.rfind(',', comma - 1)) + ",WAM3-OPEN" +
+                              row.substr(comma);
+  const std::string trace = directory_.write("bad.csv", header + "\n" + bad_row + "\n");
+  expect_failure(plot({trace, "-o", output_}), {trace + ":2", "'command'", "WAM3-OPEN"});
+}
+
+TEST_F(PlotCommand, NamesAFig14FileThatIsNotJson) {
+  const std::string json = directory_.write("fig14.json", "{\"cells\": [");
+  expect_failure(plot({json, "-o", output_}), {json, "not valid JSON"});
+}
+
+TEST_F(PlotCommand, NamesTheMissingFieldOfAFig14Cell) {
+  const std::string json = directory_.write("fig14.json", R"({"cells": [{"scenario": "stuck"}]})");
+  expect_failure(plot({json, "-o", output_}), {json, "cells[0]", "interval"});
+}
+
+TEST_F(PlotCommand, RejectsACampaignWithoutSummary) {
+  fs::create_directory(directory_.file("campaign"));
+  expect_failure(plot({"campaign", directory_.file("campaign"), "-o", output_}),
+                 {"summary.json"});
+}
+
+TEST_F(PlotCommand, NamesTheLineOfAMalformedTrialRecord) {
+  fs::create_directory(directory_.file("campaign"));
+  fs::copy_file(kData + "/campaign/summary.json", directory_.file("campaign/summary.json"));
+  directory_.write("campaign/trials.jsonl", "{\"index\": 0, \"verdicts\": {}}\n{oops\n{}\n");
+  expect_failure(plot({"campaign", directory_.file("campaign"), "-o", output_}),
+                 {"trials.jsonl:2", "not valid JSON"});
+}
+
+TEST_F(PlotCommand, RejectsMixedInputsAndANonPngOutput) {
+  expect_failure(plot({kData + "/trace.csv", kData + "/fig14.json", "-o", output_}),
+                 {"not both"});
+  expect_failure(plot({kData + "/trace.csv", "-o", directory_.file("out.jpg")}), {".png"});
+}
+
+TEST_F(PlotCommand, SaysWhenPythonIsMissing) {
+  ScopedEnvironment python("HANDOVER_PYTHON", "/nonexistent/python3");
+  expect_failure(plot({kData + "/trace.csv", "-o", output_}),
+                 {"python3 not found at '/nonexistent/python3'"});
+}
+
+TEST_F(PlotCommand, SaysWhenMatplotlibIsMissing) {
+  // A matplotlib package earlier on the path that fails to import, as a missing one would.
+  fs::create_directory(directory_.file("matplotlib"));
+  directory_.write("matplotlib/__init__.py", "raise ImportError('No module named matplotlib')\n");
+  ScopedEnvironment path("PYTHONPATH", directory_.file(""));
+  expect_failure(plot({kData + "/trace.csv", "-o", output_}),
+                 {"matplotlib is not available", "python3-matplotlib"});
+}
+
+}  // namespace
+}  // namespace handover::cli

@@ -1,0 +1,32 @@
+#include "tools/run_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace handover::cli {
+namespace {
+
+TEST(RunProcess, CapturesStderrAndTheExitCode) {
+  const ProcessResult result = run_process({"/bin/sh", "-c", "echo oops >&2; exit 3"});
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_EQ(result.error_output, "oops\n");
+}
+
+TEST(RunProcess, PassesArgumentsVerbatimWithoutAShell) {
+  const std::string tricky = "a b; $(rm -rf x) `y` 'z\"";
+  const ProcessResult result = run_process({"/bin/sh", "-c", "printf %s \"$1\" >&2", "sh", tricky});
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_EQ(result.error_output, tricky);
+}
+
+TEST(RunProcess, ReportsASignalAs128PlusItsNumber) {
+  EXPECT_EQ(run_process({"/bin/sh", "-c", "kill -9 $$"}).exit_code, 128 + 9);
+}
+
+TEST(RunProcess, ThrowsWhenTheProgramCannotBeStarted) {
+  EXPECT_THROW(run_process({"/nonexistent/program"}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace handover::cli

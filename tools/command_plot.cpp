@@ -1,0 +1,136 @@
+// handover plot: pictures of a run (the paper's Figs. 4-7), of Fig. 14 and of a campaign. The
+// drawing is done by the matplotlib scripts in tools/plot/; this command checks the inputs,
+// picks the script and relays its verdict.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "tools/commands.hpp"
+#include "tools/run_process.hpp"
+
+namespace handover::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlotOptions {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string title;
+  bool svg = false;
+};
+
+struct PlotJob {
+  std::string script;               // file name in the plot script directory
+  std::vector<std::string> inputs;  // the script's positional arguments
+};
+
+// $NAME if set (a test or a user pointing elsewhere), else the path baked in at configure time.
+std::string configured_path(const char* name, const char* built_in) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : built_in;
+}
+
+std::string extension(const std::string& path) { return fs::path(path).extension().string(); }
+
+void require_file(const std::string& path) {
+  if (!fs::exists(path)) throw std::runtime_error("input '" + path + "' does not exist");
+  if (!fs::is_regular_file(path)) throw std::runtime_error("input '" + path + "' is not a file");
+}
+
+PlotJob campaign_job(const std::vector<std::string>& inputs) {
+  if (inputs.size() != 2) throw std::runtime_error("plot campaign takes one directory");
+  const std::string& directory = inputs[1];
+  if (!fs::is_directory(directory))
+    throw std::runtime_error("campaign directory '" + directory + "' does not exist");
+  if (!fs::is_regular_file(fs::path(directory) / "summary.json"))
+    throw std::runtime_error("campaign directory '" + directory +
+                             "' has no summary.json (has the campaign finished?)");
+  return {"plot_campaign.py", {directory}};
+}
+
+// What to draw follows from the inputs: `campaign DIR`, a trace CSV with an optional
+// estimates CSV, or one or more fig14 JSON files.
+PlotJob plan_job(const std::vector<std::string>& inputs) {
+  if (inputs.front() == "campaign") return campaign_job(inputs);
+  for (const std::string& input : inputs) require_file(input);
+  const std::string kind = extension(inputs.front());
+  for (const std::string& input : inputs)
+    if (extension(input) != kind)
+      throw std::runtime_error("cannot plot '" + input + "' together with '" + inputs.front() +
+                               "': give CSV files (a trace, then its estimates) or JSON files "
+                               "(fig14 results), not both");
+  if (kind == ".csv") {
+    if (inputs.size() > 2)
+      throw std::runtime_error("plot takes a trace CSV and at most one estimates CSV, got " +
+                               std::to_string(inputs.size()) + " CSV files");
+    return {"plot_run.py", inputs};
+  }
+  if (kind == ".json") return {"plot_fig14.py", inputs};
+  throw std::runtime_error("cannot tell what to plot from '" + inputs.front() +
+                           "': give a trace .csv (and its estimates .csv), fig14 .json files, or "
+                           "'campaign DIR'");
+}
+
+void check_output(const std::string& output) {
+  if (extension(output) != ".png")
+    throw std::runtime_error("output '" + output + "' must end in .png");
+  const fs::path parent = fs::path(output).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent))
+    throw std::runtime_error("output directory '" + parent.string() + "' does not exist");
+}
+
+void plot(const PlotOptions& options) {
+  const PlotJob job = plan_job(options.inputs);
+  check_output(options.output);
+  const std::string python = configured_path("HANDOVER_PYTHON", HANDOVER_PYTHON);
+  if (::access(python.c_str(), X_OK) != 0)
+    throw std::runtime_error("python3 not found at '" + python +
+                             "'; plotting needs python3 with matplotlib (Debian: apt-get install "
+                             "python3-matplotlib) or HANDOVER_PYTHON set to such an interpreter");
+  const fs::path script =
+      fs::path(configured_path("HANDOVER_PLOT_DIR", HANDOVER_PLOT_DIR)) / job.script;
+  if (!fs::is_regular_file(script))
+    throw std::runtime_error("plot script '" + script.string() + "' not found");
+
+  // -B: no __pycache__ written into the source tree.
+  std::vector<std::string> argv = {python, "-B", script.string(), "--output", options.output};
+  if (!options.title.empty()) argv.insert(argv.end(), {"--title", options.title});
+  if (options.svg) argv.push_back("--svg");
+  argv.push_back("--");  // so an input named like an option stays an input
+  argv.insert(argv.end(), job.inputs.begin(), job.inputs.end());
+
+  const ProcessResult result = run_process(argv);
+  std::string message = result.error_output;
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  if (result.exit_code != 0)
+    throw std::runtime_error(message.empty() ? job.script + " failed with exit code " +
+                                                   std::to_string(result.exit_code)
+                                             : message);
+  if (!message.empty()) std::cerr << message << '\n';  // warnings of a successful run
+  std::cout << "Plot written to " << options.output;
+  if (options.svg) std::cout << " and " << fs::path(options.output).replace_extension(".svg").string();
+  std::cout << ".\n";
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto options = std::make_shared<PlotOptions>();
+  CLI::App* command = app.add_subcommand(
+      "plot",
+      "Draw a run (trace CSV [estimates CSV], as the paper's Figs. 4-7), Fig. 14 (fig14 JSON "
+      "files) or a campaign ('campaign DIR') as a PNG");
+  command->add_option("inputs", options->inputs, "run.csv [est.csv] | fig14.json... | campaign DIR")
+      ->required();
+  command->add_option("-o,--output", options->output, "PNG file to write")->required();
+  command->add_option("--title", options->title,
+                      "Title, e.g. \"transfer, 2.05 kg\" (default: from the inputs)");
+  command->add_flag("--svg", options->svg, "Also write an SVG beside the PNG");
+  command->callback([options] { plot(*options); });
+}
+
+}  // namespace handover::cli
