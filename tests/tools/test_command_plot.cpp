@@ -2,6 +2,7 @@
 // one clear message, a non-zero exit and no PNG.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <filesystem>

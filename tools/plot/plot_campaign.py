@@ -120,7 +120,7 @@ def main():
             axis = figure.add_subplot(grid[i, 1])
             plot_robustness(axis, row["name"], robustness.get(row["name"]))
         axis.set_xlabel("robustness ρ over trials (> 0: the property holds)")
-        figure.axes[1].legend(loc="upper right", fontsize=9)
+        figure.axes[1].legend(loc="best", fontsize=9)
     else:
         plot_probabilities(figure.add_subplot(), rows, summary.get("confidence", 0.95))
     title = arguments.title or f"Campaign '{summary.get('fingerprint', arguments.directory)}'"
