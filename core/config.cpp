@@ -59,6 +59,11 @@ bool ConfigMap::has(const std::string& key) const {
   return node_[key].IsDefined() && !node_[key].IsNull();
 }
 
+bool ConfigMap::is_map(const std::string& key) const {
+  used_.insert(key);
+  return node_[key].IsDefined() && node_[key].IsMap();
+}
+
 YAML::Node ConfigMap::required(const std::string& key) const {
   used_.insert(key);
   YAML::Node child = node_[key];

@@ -31,6 +31,7 @@ class ConfigMap {
   static ConfigMap load_text(const std::string& text, const std::string& name);
 
   bool has(const std::string& key) const;
+  bool is_map(const std::string& key) const;  // present and a mapping
   double number(const std::string& key, Range range = {}) const;
   double number_or(const std::string& key, double fallback, Range range = {}) const;
   int integer(const std::string& key, Range range = {}) const;

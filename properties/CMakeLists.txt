@@ -2,10 +2,14 @@
 find_package(Boost 1.74 REQUIRED)
 
 add_library(handover_properties
+  campaign_config.cpp
   campaign_runner.cpp
+  counterexample.cpp
+  distribution.cpp
   estimate_signals.cpp
   fig14.cpp
   formula.cpp
+  handover_campaign.cpp
   online_trial.cpp
   progress_reporter.cpp
   property_suite.cpp

@@ -32,11 +32,43 @@ std::vector<double> distance_m(const SignalTable& table, const std::string& a_pr
   return distances;
 }
 
+void add_map_mode(std::vector<int> map_modes, SignalTable* table) {
+  std::vector<std::string> categories;
+  for (GraspMode mode : kGraspModes) categories.emplace_back(to_string(mode));
+  table->add_mode("map_mode", std::move(categories), std::move(map_modes));
+}
+
+void add_estimate_error(SignalTable* table) {
+  if (table->numeric_index("est_x") >= 0 && table->numeric_index("est_y") >= 0 &&
+      table->numeric_index("est_z") >= 0)
+    table->add_numeric("estimate_error", distance_m(*table, kStatePrefix, "pos_"));
+}
+
 }  // namespace
 
-SignalTable make_run_signal_table(const Trace& trace) {
-  SignalTable table = make_signal_table(trace);
+SignalTable make_run_signal_table(const Trace& trace, bool recorded_estimates) {
+  const int map_column = trace.extra_column("map_mode_index");
+  Trace kept = trace;
+  if (!recorded_estimates && map_column >= 0) {
+    kept.extra_columns.clear();
+    kept.extra_values.clear();
+    for (size_t c = 0; c < trace.extra_columns.size(); ++c) {
+      const std::string& name = trace.extra_columns[c];
+      if (is_estimate_signal(name) || name == "map_mode_index") continue;
+      std::vector<double> values;
+      for (size_t row = 0; row < trace.samples.size(); ++row) values.push_back(trace.extra(row, c));
+      kept.add_extra_column(name, values);
+    }
+  }
+  SignalTable table = make_signal_table(kept);
   table.add_numeric("tracking_error", distance_m(table, "pos_", "xd2_"));
+  if (recorded_estimates && map_column >= 0) {
+    std::vector<int> map_modes;
+    for (size_t row = 0; row < trace.samples.size(); ++row)
+      map_modes.push_back(static_cast<int>(std::lround(trace.extra(row, map_column))));
+    add_map_mode(std::move(map_modes), &table);
+    add_estimate_error(&table);
+  }
   return table;
 }
 
@@ -53,8 +85,6 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
                          "; estimates must come from this trace");
   }
 
-  std::vector<std::string> categories;
-  for (GraspMode mode : kGraspModes) categories.emplace_back(to_string(mode));
   std::vector<int> map_modes(csv.rows.size());
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     const CsvRow& row = csv.rows[i];
@@ -82,16 +112,14 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
     const bool keeps_name = c == captured_column || starts_with(name, kProbabilityPrefix);
     numeric_columns.emplace_back(keeps_name ? name : kStatePrefix + name, c);
   }
-  table->add_mode("map_mode", std::move(categories), std::move(map_modes));
+  add_map_mode(std::move(map_modes), table);
   for (const auto& [name, column] : numeric_columns) {
     std::vector<double> values(csv.rows.size());
     for (std::size_t i = 0; i < csv.rows.size(); ++i)
       values[i] = parse_number(csv, csv.rows[i], column);
     table->add_numeric(name, std::move(values));
   }
-  if (table->numeric_index("est_x") >= 0 && table->numeric_index("est_y") >= 0 &&
-      table->numeric_index("est_z") >= 0)
-    table->add_numeric("estimate_error", distance_m(*table, kStatePrefix, "pos_"));
+  add_estimate_error(table);
 }
 
 bool is_estimate_signal(std::string_view name) {

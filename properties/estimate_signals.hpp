@@ -9,8 +9,11 @@
 
 namespace handover {
 
-// make_signal_table's signals plus `tracking_error` = |pos - xd2| (Euclidean, metres).
-SignalTable make_run_signal_table(const Trace& trace);
+// make_signal_table's signals plus `tracking_error` = |pos - xd2| (Euclidean, metres). A trace
+// recorded with the estimator in the loop (a `map_mode_index` column) also gives `map_mode` and
+// `estimate_error`, unless `recorded_estimates` is false: then the estimate columns it carries
+// are left out, so that an est.csv can provide them instead.
+SignalTable make_run_signal_table(const Trace& trace, bool recorded_estimates = true);
 
 // Adds an est.csv (see pha/trace_estimation.hpp) to a table made from the trace it was
 // computed from: `map_mode` (mode signal: empty, WAM2, both), every `p_<mode>`, each state

@@ -58,8 +58,18 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   Trace& trace = trial.trace;
   trace.extra_columns = plant.extra_columns();
   std::vector<double> phases;
+  const SensorFaults& faults = options.sensor_faults;
   auto record = [&](PlantSample&& sample) {
-    trace.samples.push_back(sample.sample);
+    TraceSample& s = sample.sample;
+    const double t = s.time_s;
+    if (!trace.samples.empty() && t >= faults.dropout_start_s &&
+        t < faults.dropout_start_s + faults.dropout_duration_s) {
+      s.position_m = trace.samples.back().position_m;
+      s.velocity_m_per_s = trace.samples.back().velocity_m_per_s;
+    }
+    if (faults.glitch_magnitude_m != 0.0 && std::abs(t - faults.glitch_time_s) < 0.5 * period)
+      s.position_m.z() -= faults.glitch_magnitude_m;
+    trace.samples.push_back(s);
     trace.extra_values.insert(trace.extra_values.end(), sample.extras.begin(), sample.extras.end());
   };
   auto after_estimate = [&](double time_s) {

@@ -20,9 +20,18 @@ enum class TaskOutcome {
 };
 std::string_view to_string(TaskOutcome outcome);
 
+// Faults of WAM2's sensors: what its encoders report, not what the arm does.
+struct SensorFaults {
+  double dropout_start_s = 0.0;     // readings frozen at their last value ...
+  double dropout_duration_s = 0.0;  // ... for this long (0: no dropout)
+  double glitch_time_s = 0.0;       // one sample's position off along z ...
+  double glitch_magnitude_m = 0.0;  // ... by this much (0: no glitch)
+};
+
 struct OnlineTrialOptions {
   std::string estimator = "kbest";
   EstimatorOptions estimator_options;
+  SensorFaults sensor_faults;
 };
 
 struct OnlineTrial {

@@ -1,6 +1,7 @@
 add_executable(handover
   main.cpp
   command_check.cpp
+  command_campaign.cpp
   command_estimate.cpp
   command_fig14.cpp
   command_plot.cpp

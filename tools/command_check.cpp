@@ -39,7 +39,8 @@ void add_check_command(CLI::App& app) {
   command->add_option("--json", options->json, "Also write the results as JSON here");
   command->callback([options] {
     const PropertySuite suite = PropertySuite::load_file(options->suite);
-    SignalTable table = make_run_signal_table(read_trace(options->trace));
+    // An est.csv given on the command line replaces estimates the trace recorded online.
+    SignalTable table = make_run_signal_table(read_trace(options->trace), options->estimates.empty());
     if (!options->estimates.empty()) add_estimate_signals(options->estimates, &table);
     const SuiteSummary summary = check_suite(suite, table);
     std::cout << summary.BriefReport();

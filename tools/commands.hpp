@@ -7,6 +7,7 @@ namespace handover::cli {
 void add_simulate_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);
 void add_fig14_command(CLI::App& app);
+void add_campaign_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 

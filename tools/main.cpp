@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   handover::cli::add_simulate_command(app);
   handover::cli::add_estimate_command(app);
   handover::cli::add_fig14_command(app);
+  handover::cli::add_campaign_command(app);
   handover::cli::add_check_command(app);
   handover::cli::add_plot_command(app);
   try {

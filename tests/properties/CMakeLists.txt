@@ -23,3 +23,6 @@ handover_test(test_properties_trial
 handover_test(test_properties_suite
   SOURCES test_estimate_signals.cpp test_property_suite.cpp
   LIBRARIES handover::properties)
+handover_test(test_properties_handover_campaign
+  SOURCES test_distribution.cpp test_handover_campaign.cpp
+  LIBRARIES handover::properties)

@@ -1,0 +1,102 @@
+#include "properties/campaign_config.hpp"
+
+#include "core/task.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace handover {
+namespace {
+
+std::string beside(const std::string& file, const std::string& relative) {
+  const std::filesystem::path path(relative);
+  if (path.is_absolute()) return relative;
+  return (std::filesystem::path(file).parent_path() / path).lexically_normal().string();
+}
+
+}  // namespace
+
+const std::vector<ParameterSpec>& campaign_parameters() {
+  static const std::vector<ParameterSpec> specs = {
+      {"object_mass_kg", std::nullopt, {0.0, 100.0}, "mass of the object handed over (known to the estimator)"},
+      {"plant.wam2_mass_scale", 1.0, {0.1, 10.0}, "WAM2's true effective mass over the model's m2"},
+      {"plant.wam2_stiffness_scale", 1.0, {0.1, 10.0}, "WAM2's true K_P2 over the model's"},
+      {"plant.wam2_damping_scale", 1.0, {0.1, 10.0}, "WAM2's true K_D2 over the model's"},
+      {"plant.bias_sigma_N", std::nullopt, kNonNegative, "σ of the per-trial gravity-compensation bias force"},
+      {"plant.coulomb_friction_N", std::nullopt, kNonNegative, "Coulomb friction per axis"},
+      {"plant.encoder_offset_sigma_m", std::nullopt, kNonNegative, "σ of the per-trial encoder offset"},
+      {"plant.position_noise_sigma_m", std::nullopt, kNonNegative, "encoder position noise σ"},
+      {"fault.dropout_start_s", std::nullopt, kNonNegative, "start of a sensor dropout"},
+      {"fault.dropout_duration_s", 0.0, kNonNegative, "length of a sensor dropout (0: none)"},
+      {"fault.glitch_time_s", std::nullopt, kNonNegative, "time of a one-sample encoder glitch"},
+      {"fault.glitch_magnitude_m", 0.0, {-1.0, 1.0}, "size of the glitch along z (0: none)"},
+  };
+  return specs;
+}
+
+CampaignConfig CampaignConfig::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "cannot open file for reading");
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  const ConfigMap root = ConfigMap::load_text(bytes.str(), path);
+  CampaignConfig c;
+  c.file = path;
+  c.text = bytes.str();
+  c.name = root.text("name");
+  c.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9.007e15}));
+  c.plant = root.text_or("plant", c.plant);
+  if (root.has("plant_config")) c.plant_config = beside(path, root.text("plant_config"));
+  c.task = beside(path, root.text("task"));
+  c.model = beside(path, root.text("model"));
+  if (root.has("estimator")) {
+    const ConfigMap estimator = root.map("estimator");
+    c.estimator = estimator.text_or("name", c.estimator);
+    c.k = estimator.integer_or("k", c.k, {1, 100000});
+    estimator.reject_unknown_keys();
+  }
+  c.policy = root.text_or("policy", "");
+  if (!c.policy.empty() && !parse_policy(c.policy))
+    throw root.error("policy", "unknown policy '" + c.policy + "'; expected scripted or estimate-driven");
+  c.scenarios = root.text_list("scenarios");
+  if (c.scenarios.empty()) throw root.error("scenarios", "expected at least one scenario");
+  if (root.has("parameters")) {
+    const ConfigMap parameters = root.map("parameters");
+    for (const std::string& name : parameters.keys()) {
+      const auto& specs = campaign_parameters();
+      auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == name; });
+      if (spec == specs.end()) {
+        std::string known;
+        for (const ParameterSpec& s : specs) known += (known.empty() ? "" : ", ") + s.name;
+        throw parameters.error(name, "unknown parameter '" + name + "'; known: " + known);
+      }
+      c.parameters.emplace(name, Distribution::read(parameters, name, spec->nominal, spec->range));
+    }
+  }
+  for (const std::string& suite : root.text_list("suites")) c.suites.push_back(beside(path, suite));
+  c.confidence = root.number_or("confidence", c.confidence, {0.5, 0.999999});
+  c.trials = static_cast<uint64_t>(root.integer_or("trials", 0, {0, 1e9}));
+  c.target_half_width = root.number_or("target_half_width", 0.0, {0.0, 0.5});
+  if (root.has("sequential")) {
+    const ConfigMap s = root.map("sequential");
+    SequentialCampaignOptions sequential;
+    sequential.property = s.text("property");
+    sequential.test.threshold = s.number("threshold", {0.0, 1.0});
+    sequential.test.indifference = s.number_or("indifference", sequential.test.indifference, {1e-6, 0.5});
+    sequential.test.alpha = s.number_or("alpha", sequential.test.alpha, {1e-9, 0.5});
+    sequential.test.beta = s.number_or("beta", sequential.test.beta, {1e-9, 0.5});
+    sequential.max_trials = static_cast<uint64_t>(s.integer_or("max_trials", 100000, {1, 1e9}));
+    s.reject_unknown_keys();
+    c.sequential = sequential;
+  }
+  const int modes = (c.trials > 0) + (c.target_half_width > 0) + c.sequential.has_value();
+  if (modes != 1)
+    throw root.error("trials", "give exactly one of trials, target_half_width or sequential");
+  c.shrink = root.boolean_or("shrink", c.shrink);
+  root.reject_unknown_keys();
+  return c;
+}
+
+}  // namespace handover

@@ -1,0 +1,62 @@
+#pragma once
+// A campaign file: which plant and task, the distributions of the trial parameters and faults,
+// the property suites, and how many trials (fixed, sized from a target interval, or a
+// sequential test). Paths in it are relative to the file.
+//
+//   name: default
+//   seed: 1
+//   plant: endpoint                   # plant_config: optional, else the shipped one
+//   task: ../task.yaml
+//   model: ../pha_model.yaml
+//   estimator: {name: kbest, k: 20}
+//   policy: estimate-driven           # optional: overrides the task file's
+//   scenarios: [transfer, missed, stuck, slipped]   # trial i runs scenarios[i mod n]
+//   parameters: {object_mass_kg: {uniform: [0.55, 2.05]}, plant.coulomb_friction_N: ...}
+//   suites: [../suites/estimator.yaml]
+//   trials: 400                       # or target_half_width: 0.05, or sequential: {...}
+//   confidence: 0.95
+#include <map>
+#include <string>
+#include <vector>
+
+#include "properties/campaign_runner.hpp"
+#include "properties/distribution.hpp"
+
+namespace handover {
+
+struct CampaignConfig {
+  std::string file;
+  std::string name;
+  uint64_t seed = 1;
+  std::string plant = "endpoint";
+  std::string plant_config;  // empty: the shipped one
+  std::string task;
+  std::string model;
+  std::string estimator = "kbest";
+  int k = 20;
+  std::string policy;  // empty: the task file's
+  std::vector<std::string> scenarios;
+  std::map<std::string, Distribution> parameters;  // by name, drawn in name order
+  std::vector<std::string> suites;
+  // Fixed N, sized N or sequential, as the campaign runner takes them.
+  uint64_t trials = 0;
+  double target_half_width = 0.0;
+  double confidence = 0.95;
+  std::optional<SequentialCampaignOptions> sequential;
+  bool shrink = true;  // shrink the worst failing trial's parameters toward nominal
+  std::string text;    // the file's bytes, for the fingerprint
+
+  static CampaignConfig load(const std::string& path);
+};
+
+// The parameters a campaign may draw, with the fault-free value shrinking moves toward
+// (none: not shrunk) and the allowed range.
+struct ParameterSpec {
+  std::string name;
+  std::optional<double> nominal;
+  Range range;
+  std::string meaning;
+};
+const std::vector<ParameterSpec>& campaign_parameters();
+
+}  // namespace handover

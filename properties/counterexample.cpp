@@ -1,0 +1,91 @@
+#include "properties/counterexample.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/csv.hpp"
+#include "properties/shrink.hpp"
+
+namespace handover {
+namespace {
+
+std::string reproduce_command(const CampaignConfig& config, uint64_t trial, const TrialParameters& p) {
+  std::ostringstream command;
+  command << "handover campaign " << config.file << " --trial " << trial;
+  for (const auto& [name, value] : p) command << " --set " << name << '=' << format_number(value);
+  command << " --trace trial_" << trial << ".csv";
+  return command.str();
+}
+
+}  // namespace
+
+nlohmann::json Counterexample::to_json() const {
+  return {{"trial", trial},
+          {"property", property},
+          {"scenario", scenario},
+          {"robustness_at_start", robustness ? nlohmann::json(*robustness) : nlohmann::json(nullptr)},
+          {"original_parameters", original},
+          {"minimal_parameters", minimal},
+          {"shrink_evaluations", evaluations},
+          {"reproduce", reproduce}};
+}
+
+std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
+                                                   const std::vector<TrialRecord>& records,
+                                                   bool shrink) {
+  std::optional<Counterexample> worst;
+  double worst_robustness = std::numeric_limits<double>::infinity();
+  for (const TrialRecord& record : records)
+    for (const auto& [property, holds] : record.outcome.verdicts) {
+      // outcome.* are indicators whose rates the campaign reports, not requirements.
+      if (holds || property.rfind("outcome.", 0) == 0) continue;
+      const nlohmann::json& robustness = record.outcome.details["robustness"];
+      // A failure without a finite margin (a boolean one) ranks as the worst of all.
+      const double value = robustness.contains(property) ? robustness[property].get<double>()
+                                                         : -std::numeric_limits<double>::infinity();
+      if (worst && !(value < worst_robustness)) continue;
+      worst_robustness = value;
+      worst = Counterexample{};
+      worst->trial = record.index;
+      worst->property = property;
+      worst->scenario = record.outcome.details["scenario"].get<std::string>();
+      if (std::isfinite(value)) worst->robustness = value;
+    }
+  if (!worst) return worst;
+  worst->original = campaign.draw_parameters(worst->trial);
+  worst->minimal = worst->original;
+  if (shrink) {
+    std::vector<ShrinkParameter> movable;
+    for (const ParameterSpec& spec : campaign_parameters()) {
+      auto found = worst->original.find(spec.name);
+      const auto& distribution = campaign.config().parameters.find(spec.name);
+      if (found == worst->original.end() || !distribution->second.nominal()) continue;
+      movable.push_back({spec.name, found->second, *distribution->second.nominal(),
+                         distribution->second.lower(), distribution->second.upper()});
+    }
+    auto with = [&](const std::vector<double>& values) {
+      TrialParameters p = worst->original;
+      for (size_t i = 0; i < movable.size(); ++i) p[movable[i].name] = values[i];
+      return p;
+    };
+    auto fails = [&](const std::vector<double>& values) {
+      const auto verdicts = campaign.run(worst->trial, with(values)).outcome.verdicts;
+      auto verdict = verdicts.find(worst->property);
+      return verdict != verdicts.end() && !verdict->second;
+    };
+    if (!movable.empty()) {
+      ShrinkOptions options;
+      options.max_evaluations = 200;
+      const ShrinkSummary summary = shrink_failure(movable, fails, options);
+      std::vector<double> values;
+      for (const ShrinkParameter& p : summary.parameters) values.push_back(p.value);
+      worst->minimal = with(values);
+      worst->evaluations = summary.evaluations;
+    }
+  }
+  worst->reproduce = reproduce_command(campaign.config(), worst->trial, worst->minimal);
+  return worst;
+}
+
+}  // namespace handover

@@ -1,0 +1,33 @@
+#pragma once
+// The worst failing trial of a campaign, its fault parameters shrunk toward nominal while it
+// still fails the same property, and the command that reproduces it.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "properties/handover_campaign.hpp"
+#include "properties/trial_log.hpp"
+
+namespace handover {
+
+struct Counterexample {
+  uint64_t trial = 0;
+  std::string property;
+  std::string scenario;
+  std::optional<double> robustness;  // at the start, when finite
+  TrialParameters original;
+  TrialParameters minimal;  // as original where shrinking was off or had nothing to move
+  uint64_t evaluations = 0;
+  std::string reproduce;  // a handover command line
+
+  nlohmann::json to_json() const;
+};
+
+// The failing trial whose failing property has the lowest robustness (ties: lowest index);
+// none if every trial passed.
+std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
+                                                   const std::vector<TrialRecord>& records,
+                                                   bool shrink);
+
+}  // namespace handover

@@ -1,0 +1,128 @@
+#include "properties/handover_campaign.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "core/random.hpp"
+#include "pha/scoring.hpp"
+#include "properties/estimate_signals.hpp"
+
+namespace handover {
+namespace {
+
+double value_or(const TrialParameters& parameters, const std::string& name, double fallback) {
+  auto found = parameters.find(name);
+  return found == parameters.end() ? fallback : found->second;
+}
+
+// The plant as this trial's parameters make it: model mismatch and unmodelled effects.
+EndpointPlantConfig trial_plant(EndpointPlantConfig config, const TrialParameters& p) {
+  ImpedanceParameters& impedance = config.impedance;
+  impedance.wam2_mass_kg *= value_or(p, "plant.wam2_mass_scale", 1.0);
+  impedance.wam2_stiffness_N_per_m *= value_or(p, "plant.wam2_stiffness_scale", 1.0);
+  impedance.wam2_damping_N_s_per_m *= value_or(p, "plant.wam2_damping_scale", 1.0);
+  UnmodelledEffects& e = config.effects;
+  e.gravity_compensation_bias_sigma_N = value_or(p, "plant.bias_sigma_N", e.gravity_compensation_bias_sigma_N);
+  e.coulomb_friction_N = value_or(p, "plant.coulomb_friction_N", e.coulomb_friction_N);
+  e.encoder_offset_sigma_m = value_or(p, "plant.encoder_offset_sigma_m", e.encoder_offset_sigma_m);
+  config.noise.position_sigma_m = value_or(p, "plant.position_noise_sigma_m", config.noise.position_sigma_m);
+  return config;
+}
+
+SensorFaults trial_faults(const TrialParameters& p) {
+  return {value_or(p, "fault.dropout_start_s", 0.0), value_or(p, "fault.dropout_duration_s", 0.0),
+          value_or(p, "fault.glitch_time_s", 0.0), value_or(p, "fault.glitch_magnitude_m", 0.0)};
+}
+
+}  // namespace
+
+HandoverCampaign::HandoverCampaign(CampaignConfig config)
+    : config_(std::move(config)),
+      tasks_(TaskConfig::load(config_.task)),
+      plant_config_(EndpointPlantConfig::load(
+          config_.plant_config.empty() ? std::string(HANDOVER_CONFIG_DIR) + "/plant_endpoint.yaml"
+                                       : config_.plant_config)) {
+  if (config_.plant != "endpoint")
+    throw InputError(config_.file, 0, "plant", "campaigns run on the endpoint plant only so far");
+  for (const std::string& scenario : config_.scenarios) tasks_.task(scenario);  // known names
+  for (const std::string& suite : config_.suites) suites_.push_back(PropertySuite::load_file(suite));
+  make_estimator(config_.estimator, discretise(PhaModel::load(config_.model)), {config_.k});
+}
+
+TrialParameters HandoverCampaign::draw_parameters(uint64_t trial) const {
+  RandomStream stream(config_.seed, trial, RandomPurpose::campaign_parameters);
+  TrialParameters parameters;
+  for (const auto& [name, distribution] : config_.parameters) parameters[name] = distribution.draw(stream);
+  return parameters;
+}
+
+HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& parameters) const {
+  HandoverTrial result;
+  result.scenario = config_.scenarios[trial % config_.scenarios.size()];
+  result.parameters = parameters;
+  Task task = tasks_.task(result.scenario);
+  if (!config_.policy.empty()) task.executive.policy = *parse_policy(config_.policy);
+  const double mass = value_or(parameters, "object_mass_kg", 2.05);
+  const EndpointPlant plant(trial_plant(plant_config_, parameters));
+  const DiscreteModel model = discretise(PhaModel::load(config_.model, mass));
+  OnlineTrialOptions options{config_.estimator, {config_.k}, trial_faults(parameters)};
+  result.run = run_online_trial(plant, plant.config().sample_period_s, task, model,
+                                {mass, config_.seed, trial}, options);
+
+  TrialOutcome& outcome = result.outcome;
+  nlohmann::json robustness = nlohmann::json::object();
+  const SignalTable table = make_run_signal_table(result.run.trace);
+  for (const PropertySuite& suite : suites_)
+    for (const PropertyResult& r : check_suite(suite, table).results) {
+      if (r.verdict == Verdict::not_applicable) continue;
+      const std::string name = suite.name + "." + r.name;
+      outcome.verdicts[name] = r.verdict == Verdict::holds;
+      if (std::isfinite(*r.robustness_at_start)) robustness[name] = *r.robustness_at_start;
+    }
+  const TaskOutcome task_outcome = result.run.outcome;
+  outcome.verdicts["task.safe"] = task_outcome != TaskOutcome::unsafe;
+  // One indicator per outcome, so the summary gives the rate of each with its interval.
+  for (TaskOutcome o : {TaskOutcome::delivered, TaskOutcome::aborted_safely, TaskOutcome::dropped,
+                        TaskOutcome::unsafe})
+    outcome.verdicts["outcome." + std::string(to_string(o))] = task_outcome == o;
+  if (result.scenario == "transfer") outcome.verdicts["task.delivers_a_good_transfer"] = task_outcome == TaskOutcome::delivered;
+  if (result.scenario == "stuck") outcome.verdicts["task.aborts_a_stuck_transfer"] = task_outcome == TaskOutcome::aborted_safely;
+
+  std::vector<int> truth;
+  for (const TraceSample& s : result.run.trace.samples) truth.push_back(s.mode ? static_cast<int>(*s.mode) : -1);
+  const EstimateScore score = score_estimates(result.run.estimates, truth, kGraspModeCount);
+  outcome.details = {{"scenario", result.scenario},
+                     {"parameters", parameters},
+                     {"task_outcome", std::string(to_string(task_outcome))},
+                     {"map_error_percent", score.map_error_percent},
+                     {"robustness", robustness}};
+  return result;
+}
+
+TrialOutcome HandoverCampaign::operator()(uint64_t trial, const std::string& failure_directory) const {
+  HandoverTrial result = run(trial, draw_parameters(trial));
+  const bool failed = std::any_of(result.outcome.verdicts.begin(), result.outcome.verdicts.end(),
+                                  [](const auto& v) { return !v.second; });
+  if (failed && !failure_directory.empty()) {
+    std::filesystem::create_directories(failure_directory);
+    write_trace(result.run.trace, failure_directory + "/trial_" + std::to_string(trial) + ".csv");
+  }
+  return result.outcome;
+}
+
+CampaignOptions HandoverCampaign::runner_options(const std::string& output_directory, int threads) const {
+  CampaignOptions options;
+  options.output_directory = output_directory;
+  // The campaign's own bytes and seed: editing the file makes it another campaign.
+  options.fingerprint = config_.name + "/" + std::to_string(config_.seed) + "/" +
+                        std::to_string(std::hash<std::string>{}(config_.text));
+  options.threads = threads;
+  options.confidence = config_.confidence;
+  options.trials = config_.trials;
+  options.target_half_width = config_.target_half_width;
+  options.sequential = config_.sequential;
+  return options;
+}
+
+}  // namespace handover

@@ -1,0 +1,47 @@
+#pragma once
+// The hand-over campaign: trial i draws its parameters and faults from (seed, i), runs the task
+// on the plant with the estimator and executive in the loop, and checks the property suites and
+// the task outcome. Constant after construction, so trials run concurrently.
+#include <map>
+#include <string>
+
+#include "core/task.hpp"
+#include "plants/endpoint/endpoint_plant.hpp"
+#include "properties/campaign_config.hpp"
+#include "properties/online_trial.hpp"
+#include "properties/property_suite.hpp"
+
+namespace handover {
+
+using TrialParameters = std::map<std::string, double>;
+
+struct HandoverTrial {
+  std::string scenario;
+  TrialParameters parameters;
+  OnlineTrial run;
+  TrialOutcome outcome;  // verdicts and details, as the campaign runner records them
+};
+
+class HandoverCampaign {
+ public:
+  explicit HandoverCampaign(CampaignConfig config);
+
+  const CampaignConfig& config() const { return config_; }
+  TrialParameters draw_parameters(uint64_t trial) const;
+  // Trial `trial` with the given parameters (drawn, or changed while shrinking).
+  HandoverTrial run(uint64_t trial, const TrialParameters& parameters) const;
+  // Trial `trial` as the campaign runner calls it; a failing trial's trace is written to
+  // `failure_directory`/trial_<i>.csv when that is not empty.
+  TrialOutcome operator()(uint64_t trial, const std::string& failure_directory) const;
+
+  // The campaign runner's options for this campaign (fingerprint from the file's bytes).
+  CampaignOptions runner_options(const std::string& output_directory, int threads) const;
+
+ private:
+  CampaignConfig config_;
+  TaskConfig tasks_;
+  EndpointPlantConfig plant_config_;
+  std::vector<PropertySuite> suites_;
+};
+
+}  // namespace handover
