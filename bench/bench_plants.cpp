@@ -1,7 +1,8 @@
-// Plant speed: one 60 s run of the hand-over task (goal for the endpoint plant: ≤ 12 ms,
-// ≥ 5000× real time, on one core).
+// Plant speed: one 60 s run of the hand-over task on one core (goals: endpoint plant ≤ 12 ms,
+// ≥ 5000× real time; two-arm plant ≤ 300 ms, ≥ 200× real time).
 #include <benchmark/benchmark.h>
 
+#include "plants/arm/two_arm_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 
 namespace handover {
@@ -9,18 +10,29 @@ namespace {
 
 const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
-void BM_EndpointPlantTransfer60s(benchmark::State& state) {
-  const Task task = TaskConfig::load(kConfigDir + "/task.yaml").task("transfer");
-  const EndpointPlant plant(EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml"));
+// One transfer run per iteration with the 2.05 kg object, a new trial each time.
+void run_transfers(benchmark::State& state, const Plant& plant, const std::string& task_file) {
+  const Task task = TaskConfig::load(kConfigDir + "/" + task_file).task("transfer");
   uint64_t trial = 0;
   for (auto _ : state) {
     Trace trace = simulate(plant, task, {2.05, 1, trial++}, 0.1);
     benchmark::DoNotOptimize(trace.samples.back().position_m);
   }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      task.duration_s * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(task.duration_s * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void BM_EndpointPlantTransfer60s(benchmark::State& state) {
+  const EndpointPlant plant(EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml"));
+  run_transfers(state, plant, "task.yaml");
 }
 BENCHMARK(BM_EndpointPlantTransfer60s)->Unit(benchmark::kMillisecond);
+
+void BM_TwoArmPlantTransfer60s(benchmark::State& state) {
+  const TwoArmPlant plant(TwoArmPlantConfig::load(kConfigDir + "/plant_arm.yaml"));
+  run_transfers(state, plant, "task_arm.yaml");
+}
+BENCHMARK(BM_TwoArmPlantTransfer60s)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace handover

@@ -91,10 +91,11 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, int size,
 CvodeIntegrator::~CvodeIntegrator() = default;
 
 void CvodeIntegrator::reset(double time_s, const Eigen::VectorXd& state) {
+  before_last_reset_ = statistics();
+  ++before_last_reset_.reinitialisations;
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(handles_->state), state.size()) = state;
   check(CVodeReInit(handles_->memory, time_s, handles_->state), "CVodeReInit");
   time_s_ = time_s;
-  ++reinitialisations_;
 }
 
 void CvodeIntegrator::advance_to(double time_s) {
@@ -110,10 +111,15 @@ Eigen::Map<const Eigen::VectorXd> CvodeIntegrator::state() const {
 }
 
 IntegratorStatistics CvodeIntegrator::statistics() const {
-  IntegratorStatistics stats;
-  CVodeGetNumSteps(handles_->memory, &stats.steps);
-  CVodeGetNumRhsEvals(handles_->memory, &stats.rhs_evaluations);
-  stats.reinitialisations = reinitialisations_;
+  long steps = 0, rhs = 0, jacobian_rhs = 0, jacobians = 0;
+  CVodeGetNumSteps(handles_->memory, &steps);
+  CVodeGetNumRhsEvals(handles_->memory, &rhs);
+  CVodeGetNumLinRhsEvals(handles_->memory, &jacobian_rhs);
+  CVodeGetNumJacEvals(handles_->memory, &jacobians);
+  IntegratorStatistics stats = before_last_reset_;
+  stats.steps += steps;
+  stats.rhs_evaluations += rhs + jacobian_rhs;
+  stats.jacobian_evaluations += jacobians;
   return stats;
 }
 

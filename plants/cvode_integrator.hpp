@@ -28,9 +28,11 @@ class OdeSystem {
   virtual bool jacobian(double time_s, const double* state, double* matrix) const;
 };
 
+// Totals since construction, over all restarts.
 struct IntegratorStatistics {
   long steps = 0;
-  long rhs_evaluations = 0;
+  long rhs_evaluations = 0;  // including those of difference-quotient Jacobians
+  long jacobian_evaluations = 0;
   long reinitialisations = 0;
 };
 
@@ -54,7 +56,7 @@ class CvodeIntegrator {
   struct Handles;
   std::unique_ptr<Handles> handles_;
   double time_s_ = 0.0;
-  long reinitialisations_ = 0;
+  IntegratorStatistics before_last_reset_;  // CVODE's own counters restart with each reset
 };
 
 }  // namespace handover

@@ -34,7 +34,7 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("--threads", options->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  command->add_option("--plant", *plant_name, "Plant: endpoint")->capture_default_str();
+  command->add_option("--plant", *plant_name, "Plant: endpoint, or arm (two WAM4 arms: use --task configs/task_arm.yaml)")->capture_default_str();
   command->add_option("--config", *plant_config, "Plant config YAML");
   command->add_option("--task", *task_path, "Task and scenarios YAML")->capture_default_str();
   command->add_option("--model", *model_path, "PHA model YAML")->capture_default_str();

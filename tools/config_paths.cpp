@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "plants/arm/two_arm_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 
 namespace handover::cli {
@@ -14,12 +15,18 @@ std::string shipped_config(const std::string& file_name) {
 
 PlantChoice make_plant(const std::string& name, const std::string& config_path) {
   if (name == "endpoint") {
-    auto config = EndpointPlantConfig::load(config_path.empty() ? shipped_config("plant_endpoint.yaml")
-                                                                : config_path);
+    auto config = EndpointPlantConfig::load(
+        config_path.empty() ? shipped_config("plant_endpoint.yaml") : config_path);
     const double period = config.sample_period_s;
     return {std::make_unique<EndpointPlant>(std::move(config)), period};
   }
-  throw std::invalid_argument("unknown plant '" + name + "'; known: endpoint");
+  if (name == "arm") {
+    auto config = TwoArmPlantConfig::load(config_path.empty() ? shipped_config("plant_arm.yaml")
+                                                              : config_path);
+    const double period = config.sample_period_s;
+    return {std::make_unique<TwoArmPlant>(std::move(config)), period};
+  }
+  throw std::invalid_argument("unknown plant '" + name + "'; known: endpoint, arm");
 }
 
 }  // namespace handover::cli

@@ -66,7 +66,9 @@ ArmJoint read_joint(const ConfigMap& config) {
   return joint;
 }
 
-Eigen::Isometry3d read_base(const ConfigMap& config) {
+}  // namespace
+
+Eigen::Isometry3d read_base_pose(const ConfigMap& config) {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = config.vector3("position_m", Range{-100.0, 100.0});
   const double yaw_rad = config.number("yaw_deg", Range{-360.0, 360.0}) * std::numbers::pi / 180.0;
@@ -74,8 +76,6 @@ Eigen::Isometry3d read_base(const ConfigMap& config) {
   config.reject_unknown_keys();
   return base;
 }
-
-}  // namespace
 
 JointVector Wam4Parameters::lower_limits_rad() const {
   JointVector limits;
@@ -98,7 +98,7 @@ JointVector Wam4Parameters::torque_limits_N_m() const {
 Wam4Parameters read_wam4_parameters(const ConfigMap& config) {
   Wam4Parameters parameters;
   parameters.name = config.text("name");
-  parameters.base_in_world = read_base(config.map("base"));
+  parameters.base_in_world = read_base_pose(config.map("base"));
   parameters.gravity_m_per_s2 = config.number("gravity_m_per_s2", Range{0.0, 100.0});
   const std::vector<ConfigMap> joints = config.map_list("joints");
   if (joints.size() != kArmJointCount)

@@ -53,6 +53,9 @@ struct Wam4Parameters {
   JointVector torque_limits_N_m() const;
 };
 
+// An arm's base pose in the world: {position_m: [x, y, z], yaw_deg} (a turn about z up).
+Eigen::Isometry3d read_base_pose(const ConfigMap& config);
+
 // Reads and validates every field of an arm file; unknown keys are errors.
 Wam4Parameters read_wam4_parameters(const ConfigMap& config);
 Wam4Parameters load_wam4_parameters(const std::string& path);

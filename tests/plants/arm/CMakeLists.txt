@@ -1,4 +1,5 @@
 handover_test(test_plants_arm
-  SOURCES test_arm_model.cpp test_impedance_controller.cpp test_reachability.cpp
+  SOURCES test_arm_model.cpp test_grasp_attachments.cpp test_impedance_controller.cpp
+          test_reachability.cpp test_two_arm_plant.cpp test_two_arm_plant_config.cpp
           test_wam4_model.cpp
   LIBRARIES handover::plants)

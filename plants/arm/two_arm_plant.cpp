@@ -1,0 +1,235 @@
+#include "plants/arm/two_arm_plant.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "core/random.hpp"
+#include "plants/arm/reachability.hpp"
+#include "plants/arm/two_arm_dynamics.hpp"
+
+namespace handover {
+namespace {
+
+using namespace two_arm_state;
+
+// Events closer than this are one event: CVODE cannot step across a shorter interval.
+constexpr double kSimultaneous_s = 1e-9;
+
+struct PendingOutcome {
+  HandCommand command;
+  double time_s;
+};
+
+const Trajectory& set_points(const Task& task, int arm) { return arm == 0 ? task.wam1 : task.wam2; }
+
+CompoundSetPoint compound_set_point(const Task& task, int arm, double time_s) {
+  const SetPoint s = set_points(task, arm).sample(time_s);
+  return {s.position_m, s.q3_rad, s.velocity_m_per_s, s.q3_rate_rad_per_s};
+}
+
+struct TwoArmState final : PlantState {
+  TwoArmState(const TwoArmPlantConfig& config, const TrialConditions& conditions)
+      : dynamics({ArmModel(config.wam1), ArmModel(config.wam2)}, config, conditions.object_mass_kg),
+        integrator(dynamics, kSize, config.integrator),
+        controller_models{
+            ArmModel(with_scaled_masses(config.wam1, config.controller.model_mass_scale)),
+            ArmModel(with_scaled_masses(config.wam2, config.controller.model_mass_scale))},
+        noise(conditions.seed, conditions.trial, RandomPurpose::sensor_noise),
+        timing(conditions.seed, conditions.trial, RandomPurpose::command_timing) {}
+
+  TwoArmDynamics dynamics;  // declared before the integrator, which keeps a reference to it
+  CvodeIntegrator integrator;
+  std::array<ArmModel, 2> controller_models;  // what each controller believes
+  RandomStream noise;
+  RandomStream timing;
+  std::array<JointVector, 2> encoder_offset_rad = {JointVector::Zero(), JointVector::Zero()};
+  GraspMode mode = GraspMode::empty;
+  size_t windows_scheduled = 0;
+  std::optional<PendingOutcome> pending;
+  long next_tick = 0;  // control ticks at next_tick · period, never accumulated
+};
+
+// What an arm's encoders read: the angle plus the trial's offset, in whole counts.
+JointVector measured_angles(const TwoArmState& s, int arm) {
+  const JointVector truth = s.integrator.state().segment<kArmJointCount>(kArmOffset[arm]);
+  JointVector measured;
+  for (int j = 0; j < kArmJointCount; ++j) {
+    const double counts = s.dynamics.arm(arm).parameters().joints[j].encoder_counts_per_rad;
+    measured(j) = std::round((truth(j) + s.encoder_offset_rad[arm](j)) * counts) / counts;
+  }
+  return measured;
+}
+
+// Joint rates are taken as the WAM's velocity filter delivers them: exact (no differencing
+// noise), a simplification of the controller's view.
+JointVector measured_rates(const TwoArmState& s, int arm) {
+  return s.integrator.state().segment<kArmJointCount>(kArmOffset[arm] + kArmJointCount);
+}
+
+void control_tick(TwoArmState& s, const TwoArmPlantConfig& config, const Task& task, double t) {
+  for (int arm = 0; arm < 2; ++arm)
+    s.dynamics.torques_N_m[arm] =
+        impedance_torques(s.controller_models[arm], measured_angles(s, arm), measured_rates(s, arm),
+                          compound_set_point(task, arm, t), config.controller.gains);
+}
+
+Eigen::Vector3d initial_object_position(const Task& task, const TwoArmDynamics& dynamics,
+                                        const Eigen::VectorXd& state) {
+  for (int arm : {1, 0})
+    if (arm == 1 ? dynamics.attachments.wam2 : dynamics.attachments.wam1)
+      return dynamics.arm(arm).tool_position_m(state.segment<kArmJointCount>(kArmOffset[arm]));
+  // Otherwise it waits on a support at the pick-up point: where WAM1 is sent to close its hand.
+  for (const CommandWindow& window : task.commands)
+    if (window.command == HandCommand::WAM1_CLOSE)
+      return task.wam1.sample(window.start_s).position_m;
+  return task.wam1.sample(0.0).position_m;
+}
+
+}  // namespace
+
+TwoArmPlant::TwoArmPlant(TwoArmPlantConfig config) : config_(std::move(config)) {}
+
+std::vector<std::string> TwoArmPlant::extra_columns() const {
+  return {"q2_1",   "q2_2",   "q2_3",   "q2_4",   "tau2_1", "tau2_2",           "tau2_3",
+          "tau2_4", "tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"};
+}
+
+std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
+                                                  const TrialConditions& conditions) const {
+  auto state = std::make_unique<TwoArmState>(config_, conditions);
+  TwoArmState& s = *state;
+  RandomStream parameters(conditions.seed, conditions.trial, RandomPurpose::plant_parameters);
+  for (JointVector& offset : s.encoder_offset_rad)
+    for (int j = 0; j < kArmJointCount; ++j)
+      offset(j) = parameters.normal(0.0, config_.effects.encoder_offset_sigma_rad);
+  s.mode = task.initial_mode;
+  s.dynamics.attachments = attachments_at_start(task.initial_mode);
+  s.dynamics.on_support = !s.dynamics.attachments.any();
+  // Both arms start at rest with their tools on their first set points (the controllers'
+  // errors then settle in the first second).
+  Eigen::VectorXd initial = Eigen::VectorXd::Zero(kSize);
+  for (int arm = 0; arm < 2; ++arm) {
+    const CompoundSetPoint start = compound_set_point(task, arm, 0.0);
+    initial.segment<kArmJointCount>(kArmOffset[arm]) = initial_joint_angles(
+        s.dynamics.arm(arm), start.position_m, start.q3_rad, ReachabilityOptions{}.seed_rad);
+  }
+  initial.segment<3>(kObjectPosition) = initial_object_position(task, s.dynamics, initial);
+  s.integrator.reset(0.0, initial);
+  control_tick(s, config_, task, 0.0);
+  s.next_tick = 1;
+  return state;
+}
+
+// Stops at every control tick (torques change), command window opening (an outcome instant is
+// drawn there) and grasp change. CVODE restarts after a grasp change or lift-off (the RHS
+// changes form, and a released object is caught at rest: a jump in the state). Whether it also
+// restarts at each tick is reset_at_control_ticks. A restart means a fresh order-1 start with
+// small steps and a new Jacobian: measured over the 60 s transfer, 2.3 steps and 5.4 RHS
+// evaluations per tick against 1.0 and 1.1 when carrying on. Carrying on is still
+// error-controlled: each step ends exactly at the tick (CVodeSetStopTime), and the next step's
+// error test sees the jump in q̈ that CVODE's history does not know (small: the held torques
+// change by K Δx over one tick), and shortens the step if it matters. Trajectory knots need no
+// stop: set points reach the plant only through the sampled controller.
+void TwoArmPlant::do_advance(PlantState& plant_state, const Task& task, double time_s) const {
+  auto& s = static_cast<TwoArmState&>(plant_state);
+  const double period = config_.control_period_s;
+  while (s.integrator.time_s() < time_s) {
+    const double now = s.integrator.time_s();
+    bool restart = false, caught = false;
+    while (s.windows_scheduled < task.commands.size() &&
+           task.commands[s.windows_scheduled].start_s <= now + kSimultaneous_s) {
+      const CommandWindow& window = task.commands[s.windows_scheduled++];
+      const double instant =
+          std::max(now, window.start_s + s.timing.uniform(0.0, window.duration_s));
+      s.pending = PendingOutcome{window.command, instant};
+    }
+    if (s.pending && s.pending->time_s <= now + kSimultaneous_s) {
+      s.mode = task.outcomes.after(s.pending->command, s.mode);
+      const GraspAttachments before = s.dynamics.attachments;
+      GraspAttachments& hands = s.dynamics.attachments;
+      hands = attachments_after(s.pending->command, s.mode, before);
+      s.pending.reset();
+      if (hands.wam1 && !before.wam1) s.dynamics.closing_since_s[0] = now;
+      if (hands.wam2 && !before.wam2) s.dynamics.closing_since_s[1] = now;
+      // Let go by every hand, the object is caught at rest where it is.
+      caught = !hands.any() && before.any();
+      if (caught) s.dynamics.on_support = true;
+      restart = hands != before;
+    }
+    if (s.next_tick * period <= now + kSimultaneous_s) {
+      control_tick(s, config_, task, now);
+      ++s.next_tick;
+      restart = restart || config_.reset_at_control_ticks;
+      // Lift-off is checked once a tick: the net force on the object is then still near zero.
+      if (s.dynamics.lifts_off_support(now, s.integrator.state().data())) {
+        s.dynamics.on_support = false;
+        restart = true;
+      }
+    }
+    if (restart) {
+      Eigen::VectorXd state = s.integrator.state();
+      if (caught) state.segment<3>(kObjectVelocity).setZero();
+      s.integrator.reset(now, state);
+    }
+    double stop =
+        std::min({time_s, s.next_tick * period, task.next_breakpoint_after(now + kSimultaneous_s)});
+    if (s.pending) stop = std::min(stop, s.pending->time_s);
+    if (stop > time_s - kSimultaneous_s) stop = time_s;
+    s.integrator.advance_to(stop);
+  }
+}
+
+TwoArmSnapshot TwoArmPlant::snapshot(const PlantState& plant_state) const {
+  const auto& s = static_cast<const TwoArmState&>(plant_state);
+  const auto state = s.integrator.state();
+  TwoArmSnapshot snapshot;
+  for (int arm = 0; arm < 2; ++arm) {
+    snapshot.joint_angles_rad[arm] = state.segment<kArmJointCount>(kArmOffset[arm]);
+    snapshot.joint_rates_rad_per_s[arm] =
+        state.segment<kArmJointCount>(kArmOffset[arm] + kArmJointCount);
+    snapshot.torques_N_m[arm] = s.dynamics.torques_N_m[arm];
+    snapshot.tool_position_m[arm] =
+        s.dynamics.arm(arm).tool_position_m(snapshot.joint_angles_rad[arm]);
+  }
+  snapshot.object_position_m = state.segment<3>(kObjectPosition);
+  snapshot.mode = s.mode;
+  snapshot.attachments = s.dynamics.attachments;
+  if (s.mode == GraspMode::both) {
+    const auto forces = s.dynamics.grasp_forces_on_object_N(s.integrator.time_s(), state.data());
+    snapshot.internal_force_N = 0.5 * (forces[0] - forces[1]).norm();
+  }
+  snapshot.integrator = s.integrator.statistics();
+  return snapshot;
+}
+
+PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) const {
+  auto& s = static_cast<TwoArmState&>(plant_state);
+  const double t = s.integrator.time_s();
+  const TwoArmSnapshot truth = snapshot(s);
+  // WAM2's endpoint as its encoders see it, through the forward kinematics.
+  const JointVector angles = measured_angles(s, 1);
+  const ArmModel& wam2 = s.dynamics.arm(1);
+  const Eigen::Vector3d position = wam2.tool_position_m(angles);
+  const Eigen::Vector3d velocity = wam2.position_jacobian(angles) * measured_rates(s, 1);
+  PlantSample out;
+  TraceSample& sample = out.sample;
+  sample.time_s = s.time_s;
+  for (int i = 0; i < 3; ++i)
+    sample.position_m[i] = position[i] + s.noise.normal(0.0, config_.noise.position_sigma_m);
+  for (int i = 0; i < 3; ++i)
+    sample.velocity_m_per_s[i] =
+        velocity[i] + s.noise.normal(0.0, config_.noise.velocity_sigma_m_per_s);
+  sample.setpoint1_m = task.wam1.sample(t).position_m;
+  sample.setpoint2_m = task.wam2.sample(t).position_m;
+  sample.command = task.command_at(s.time_s);
+  sample.mode = s.mode;
+  out.extras.reserve(extra_columns().size());
+  for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(angles(j));
+  for (int arm : {1, 0})
+    for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(truth.torques_N_m[arm](j));
+  out.extras.push_back(truth.internal_force_N);
+  out.extras.push_back(truth.object_position_m.z());
+  return out;
+}
+
+}  // namespace handover
