@@ -3,6 +3,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <stdexcept>
 #include <string>
@@ -62,13 +63,18 @@ struct ArmModel::Solvers {
       : chain(build_chain(parameters)),
         forward_kinematics(chain),
         jacobian_solver(chain),
-        dynamics(chain, KDL::Vector(0.0, 0.0, -parameters.gravity_m_per_s2)) {}
+        dynamics(chain, KDL::Vector(0.0, 0.0, -parameters.gravity_m_per_s2)),
+        inverse_dynamics(chain, KDL::Vector(0.0, 0.0, -parameters.gravity_m_per_s2)),
+        no_external_wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()) {}
 
   // The solvers hold references to `chain`, so it is declared first and never moves.
   KDL::Chain chain;
   KDL::ChainFkSolverPos_recursive forward_kinematics;
   KDL::ChainJntToJacSolver jacobian_solver;
   KDL::ChainDynParam dynamics;
+  KDL::ChainIdSolver_RNE inverse_dynamics;
+  KDL::Wrenches no_external_wrenches;
+  KDL::JntArray no_accelerations{kArmJointCount};
   KDL::JntArray angles{kArmJointCount};
   KDL::JntArray rates{kArmJointCount};
   KDL::JntArray torques{kArmJointCount};
@@ -125,6 +131,17 @@ JointTorques ArmModel::coriolis_torques(const JointVector& joint_angles_rad,
 JointTorques ArmModel::gravity_torques(const JointVector& joint_angles_rad) const {
   solvers_->set_angles(joint_angles_rad);
   check(solvers_->dynamics.JntToGravity(solvers_->angles, solvers_->torques), "JntToGravity");
+  return solvers_->torques.data;
+}
+
+JointTorques ArmModel::bias_torques(const JointVector& joint_angles_rad,
+                                    const JointVector& joint_rates_rad_per_s) const {
+  solvers_->set_angles(joint_angles_rad);
+  solvers_->rates.data = joint_rates_rad_per_s;
+  check(solvers_->inverse_dynamics.CartToJnt(solvers_->angles, solvers_->rates,
+                                             solvers_->no_accelerations,
+                                             solvers_->no_external_wrenches, solvers_->torques),
+        "CartToJnt");
   return solvers_->torques.data;
 }
 

@@ -35,6 +35,9 @@ class ArmModel {
                                 const JointVector& joint_rates_rad_per_s) const;
   // g(q): the torques that hold the arm still against gravity (g = ∂V/∂q).
   JointTorques gravity_torques(const JointVector& joint_angles_rad) const;
+  // C(q, q̇) q̇ + g(q) in one recursive Newton-Euler pass: what a simulator needs every step.
+  JointTorques bias_torques(const JointVector& joint_angles_rad,
+                            const JointVector& joint_rates_rad_per_s) const;
 
  private:
   struct Solvers;

@@ -133,8 +133,8 @@ void TwoArmDynamics::derivative(double time_s, const double* state, double* deri
   for (int arm = 0; arm < 2; ++arm) {
     const JointVector q = angles(state, arm), q_rate = rates(state, arm);
     const ArmModel& model = arms_[arm];
-    JointTorques net = torques_N_m[arm] - model.coriolis_torques(q, q_rate) -
-                       model.gravity_torques(q) - friction_torques(arm, q_rate);
+    JointTorques net =
+        torques_N_m[arm] - model.bias_torques(q, q_rate) - friction_torques(arm, q_rate);
     // The object pulls the hand back with the reaction of the grasp force, through Jᵀ.
     if (holds(arm)) net -= hands[arm].jacobian.transpose() * forces[arm];
     Eigen::Map<JointVector>(derivative + kArmOffset[arm]) = q_rate;

@@ -237,6 +237,18 @@ TEST(ArmModel, CoriolisTorquesFollowFromTheMassMatrix) {
   }
 }
 
+TEST(ArmModel, BiasTorquesAreCoriolisPlusGravity) {
+  const ArmModel model = load_arm("wam1");
+  const JointVector rates(0.7, -0.4, 1.1, 0.9);
+  for (const JointVector& q : kPoses)
+    EXPECT_LT((model.bias_torques(q, rates) -
+               (model.coriolis_torques(q, rates) + model.gravity_torques(q)))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-10)
+        << "q = " << q.transpose();
+}
+
 TEST(ArmModel, UnforcedArmConservesEnergy) {
   const ArmModel model = load_arm("wam1");
   using State = Eigen::Matrix<double, 8, 1>;
