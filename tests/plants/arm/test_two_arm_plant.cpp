@@ -113,9 +113,10 @@ std::string case_name(const ::testing::TestParamInfo<SettleCase>& info) {
 
 class TwoArmPlantStep : public ::testing::TestWithParam<SettleCase> {};
 
-// Settling time to 1 mm of the final position after a 5 cm set-point step, stated bound 3.5 s
-// (K_d = 50 N·s/m throughout: at K_p = 100 N/m the slow pole is about K_p / K_d = 2 /s, so
-// 5 cm → 1 mm takes about ln 50 / 2 ≈ 2 s; the stiffer cases settle within about 1 s).
+// Settling time to 1 mm of the final position after a 5 cm set-point step (a 0.1 s quintic),
+// stated bound 1.5 s (measured 0.35–0.83 s). The damping acts on ȧ − ȧ_d, so during the ramp
+// the arm follows the set point and the step leaves only a few millimetres to the slow pole
+// (K_d = 50 N·s/m throughout: at K_p = 100 N/m the motion is overdamped, slow pole about 2.3 /s).
 TEST_P(TwoArmPlantStep, FiveCentimetreStepSettlesToOneMillimetre) {
   const SettleCase c = GetParam();
   const TwoArmPlant plant(ideal_config(c.stiffness_N_per_m));
@@ -127,7 +128,7 @@ TEST_P(TwoArmPlantStep, FiveCentimetreStepSettlesToOneMillimetre) {
   double settled_s = 0.0;
   for (size_t k = 0; k < result.time_s.size(); ++k)
     if ((result.truth[k].tool_position_m[1] - final_m).norm() > 1e-3) settled_s = result.time_s[k];
-  EXPECT_LT(settled_s - 2.1, 3.5);
+  EXPECT_LT(settled_s - 2.1, 1.5);
   // It moved by the step (the sag is the same before and after).
   const size_t before = static_cast<size_t>(2.0 / 0.01);
   EXPECT_NEAR((final_m - result.truth[before].tool_position_m[1]).norm(), 0.05, 0.005);
