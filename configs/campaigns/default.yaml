@@ -20,7 +20,7 @@ parameters:
   fault.dropout_duration_s: {probability: 0.2, value: {uniform: [0.2, 1.5]}, nominal: 0.0}
   fault.glitch_time_s: {uniform: [20.0, 58.0]}
   fault.glitch_magnitude_m: {probability: 0.2, value: {uniform: [0.01, 0.05]}, nominal: 0.0}
-suites: [../suites/estimator.yaml, ../suites/controller.yaml]
+suites: [../suites/estimator.yaml, ../suites/controller.yaml, ../suites/task.yaml]
 trials: 200
 confidence: 0.95
 shrink: true
