@@ -1,4 +1,5 @@
 #include "core/config.hpp"
+#include "core/text_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -19,11 +20,7 @@ ConfigMap::ConfigMap(YAML::Node node, std::shared_ptr<const std::string> file, s
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 ConfigMap ConfigMap::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_text(text.str(), path);
+  return load_text(read_text_file(path), path);
 }
 
 ConfigMap ConfigMap::load_text(const std::string& text, const std::string& name) {

@@ -1,4 +1,5 @@
 #include "properties/campaign_config.hpp"
+#include "core/text_file.hpp"
 
 #include "core/task.hpp"
 
@@ -37,14 +38,10 @@ const std::vector<ParameterSpec>& campaign_parameters() {
 }
 
 CampaignConfig CampaignConfig::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file for reading");
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  const ConfigMap root = ConfigMap::load_text(bytes.str(), path);
   CampaignConfig c;
   c.file = path;
-  c.text = bytes.str();
+  c.text = read_text_file(path);
+  const ConfigMap root = ConfigMap::load_text(c.text, path);
   c.name = root.text("name");
   c.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9.007e15}));
   c.plant = root.text_or("plant", c.plant);

@@ -1,4 +1,5 @@
 #include "properties/trial_log.hpp"
+#include "core/text_file.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -32,12 +33,7 @@ TrialRecord trial_record_from_json(const nlohmann::json& value) {
 }
 
 std::vector<TrialRecord> recover_trial_log(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, 0, "", "cannot open trial log");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  const std::string text = buffer.str();
-  file.close();
+  const std::string text = read_text_file(path);
 
   std::vector<TrialRecord> records;
   std::set<uint64_t> seen;

@@ -1,4 +1,5 @@
 #include "core/trace.hpp"
+#include "core/text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,13 +33,6 @@ Trace awkward_trace() {
   return trace;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(Trace, RoundTripsExactly) {
   testing::TempDir dir;
   const Trace original = awkward_trace();
@@ -59,7 +53,7 @@ TEST(Trace, RoundTripsExactly) {
   EXPECT_EQ(again.extra_values, original.extra_values);
   // Writing what was read gives the same bytes.
   write_trace(again, dir.file("b.csv"));
-  EXPECT_EQ(read_file(dir.file("a.csv")), read_file(dir.file("b.csv")));
+  EXPECT_EQ(read_text_file(dir.file("a.csv")), read_text_file(dir.file("b.csv")));
 }
 
 std::string error_for(const std::string& text) {

@@ -1,4 +1,5 @@
 #include "pha/model.hpp"
+#include "core/text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,10 +31,7 @@ TEST(PhaModel, ShippedModelIsEqs4To6AndTable1) {
 }
 
 std::string error_for(const std::string& edit_from, const std::string& edit_to) {
-  std::ifstream in(kModelFile);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string edited = std::regex_replace(text.str(), std::regex(edit_from), edit_to,
+  const std::string edited = std::regex_replace(read_text_file(kModelFile), std::regex(edit_from), edit_to,
                                                 std::regex_constants::format_first_only);
   try {
     PhaModel::read(ConfigMap::load_text(edited, "model.yaml"));

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 #include "core/random.hpp"
 #include "properties/campaign_runner.hpp"
 #include "support/temp_dir.hpp"
@@ -26,13 +27,6 @@ TrialOutcome synthetic_trial(uint64_t index) {
   outcome.verdicts["no_drop"] = stream.uniform(0, 1) < 0.97;
   outcome.details["mass_kg"] = mass_kg;
   return outcome;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
 }
 
 CampaignOptions fixed_options(const std::string& directory, uint64_t trials, int threads) {
@@ -65,8 +59,8 @@ TEST(CampaignRunner, SummaryIsIdenticalForAnyThreadCount) {
         std::this_thread::sleep_for(std::chrono::microseconds(100 * (index % 4)));
         return synthetic_trial(index);
       });
-  EXPECT_EQ(read_text(directory.file("one/summary.json")),
-            read_text(directory.file("two/summary.json")));
+  EXPECT_EQ(read_text_file(directory.file("one/summary.json")),
+            read_text_file(directory.file("two/summary.json")));
   ASSERT_EQ(one.properties.size(), 2u);
   EXPECT_EQ(one.properties[0].property, "grasp_held");
   EXPECT_EQ(one.properties[0].trials, 200u);
@@ -84,7 +78,7 @@ TEST(CampaignRunner, ResumeAfterAKillGivesTheSameSummary) {
   run_campaign(fixed_options(resumed, 50, 2), synthetic_trial);
 
   // Simulate a kill: keep 20 whole lines and half of the 21st, and no summary.
-  std::istringstream lines(read_text(resumed + "/trials.jsonl"));
+  std::istringstream lines(read_text_file(resumed + "/trials.jsonl"));
   std::string line, kept;
   for (int count = 0; count < 20 && std::getline(lines, line); ++count) kept += line + "\n";
   std::getline(lines, line);
@@ -99,7 +93,7 @@ TEST(CampaignRunner, ResumeAfterAKillGivesTheSameSummary) {
   });
   EXPECT_EQ(calls, 30);
   EXPECT_EQ(summary.timing.resumed_trials, 20u);
-  EXPECT_EQ(read_text(resumed + "/summary.json"), read_text(directory.file("clean/summary.json")));
+  EXPECT_EQ(read_text_file(resumed + "/summary.json"), read_text_file(directory.file("clean/summary.json")));
 }
 
 TEST(CampaignRunner, RefusesToResumeADifferentCampaign) {
@@ -157,8 +151,8 @@ TEST(CampaignRunner, SequentialDecisionDoesNotDependOnThreadsOrBatches) {
       run_campaign(sequential_options(directory.file("batched"), 16, 2), synthetic_trial);
   // Trials past the decision were run but are discarded from the summary.
   EXPECT_GE(batched.timing.trials_run, batched.trials);
-  EXPECT_EQ(read_text(directory.file("serial/summary.json")),
-            read_text(directory.file("batched/summary.json")));
+  EXPECT_EQ(read_text_file(directory.file("serial/summary.json")),
+            read_text_file(directory.file("batched/summary.json")));
 }
 
 TEST(CampaignRunner, SequentialResumeGivesTheSameSummary) {
@@ -166,12 +160,12 @@ TEST(CampaignRunner, SequentialResumeGivesTheSameSummary) {
   run_campaign(sequential_options(directory.file("clean"), 8, 2), synthetic_trial);
   const std::string resumed = directory.file("resumed");
   run_campaign(sequential_options(resumed, 8, 2), synthetic_trial);
-  std::istringstream lines(read_text(resumed + "/trials.jsonl"));
+  std::istringstream lines(read_text_file(resumed + "/trials.jsonl"));
   std::string line, kept;
   for (int count = 0; count < 10 && std::getline(lines, line); ++count) kept += line + "\n";
   std::ofstream(resumed + "/trials.jsonl") << kept;
   run_campaign(sequential_options(resumed, 8, 2), synthetic_trial);
-  EXPECT_EQ(read_text(resumed + "/summary.json"), read_text(directory.file("clean/summary.json")));
+  EXPECT_EQ(read_text_file(resumed + "/summary.json"), read_text_file(directory.file("clean/summary.json")));
 }
 
 TEST(CampaignRunner, AFailingTrialIsNamedAndFinishedTrialsAreKept) {

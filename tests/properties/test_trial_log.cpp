@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 #include "properties/trial_log.hpp"
 #include "support/temp_dir.hpp"
 
@@ -18,13 +19,6 @@ TrialRecord make_record(uint64_t index, bool held) {
   record.outcome.details = {{"mass_kg", 0.5 + index}};
   record.duration_s = 0.25;
   return record;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
 }
 
 TEST(TrialLog, RecordsRoundTripSortedByIndex) {
@@ -50,7 +44,7 @@ TEST(TrialLog, DropsAndCutsALastLineLeftHalfWritten) {
   const std::string half = to_json(make_record(1, true)).dump().substr(0, 20);
   const std::string path = directory.write("trials.jsonl", whole + half);
   EXPECT_EQ(recover_trial_log(path).size(), 1u);
-  EXPECT_EQ(read_text(path), whole);
+  EXPECT_EQ(read_text_file(path), whole);
   TrialLogWriter(path).append(make_record(1, true));
   EXPECT_EQ(recover_trial_log(path).size(), 2u);
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "plants/arm/wam4_model.hpp"
+#include "core/text_file.hpp"
 
 namespace handover {
 namespace {
@@ -12,10 +13,7 @@ namespace {
 const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
 std::string shipped_text(const std::string& name) {
-  std::ifstream in(kConfigDir + "/arm_" + name + ".yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_text_file(kConfigDir + "/arm_" + name + ".yaml");
 }
 
 // The error a shipped file gives after replacing `from` by `to` in its text.

@@ -1,4 +1,5 @@
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "core/text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -169,13 +170,6 @@ TEST_F(ShippedTask, OutcomeInstantsSpreadOverTheWindow) {
   EXPECT_LE(latest, 34.5 + 1e-9);
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST_F(ShippedTask, SameSeedGivesByteIdenticalTraceRegardlessOfOtherTrials) {
   testing::TempDir dir;
   const Task task = task_config.task("slipped");
@@ -183,8 +177,8 @@ TEST_F(ShippedTask, SameSeedGivesByteIdenticalTraceRegardlessOfOtherTrials) {
   for (uint64_t trial = 0; trial < 6; ++trial)
     write_trace(simulate(plant, task, {0.55, 7, trial}, 0.1),
                 dir.file("batch" + std::to_string(trial) + ".csv"));
-  EXPECT_EQ(file_text(dir.file("alone.csv")), file_text(dir.file("batch3.csv")));
-  EXPECT_NE(file_text(dir.file("batch2.csv")), file_text(dir.file("batch3.csv")));
+  EXPECT_EQ(read_text_file(dir.file("alone.csv")), read_text_file(dir.file("batch3.csv")));
+  EXPECT_NE(read_text_file(dir.file("batch2.csv")), read_text_file(dir.file("batch3.csv")));
 }
 
 TEST_F(ShippedTask, SteadyStateErrorsAreAFewMillimetresToCentimetres) {
