@@ -8,6 +8,9 @@ add_library(handover_core
   random.cpp
   task.cpp
   trace.cpp
+  trace_alignment.cpp
+  trace_comparison.cpp
+  trace_resampling.cpp
   trajectory.cpp
 )
 add_library(handover::core ALIAS handover_core)

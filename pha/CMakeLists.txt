@@ -1,3 +1,6 @@
+# Boost.Math (header-only) gives the χ² bounds of the innovation consistency check.
+find_package(Boost 1.74 REQUIRED)
+
 add_library(handover_pha
   discretisation.cpp
   estimator.cpp
@@ -5,6 +8,7 @@ add_library(handover_pha
   flagged_mixture.cpp
   gpb2.cpp
   imm.cpp
+  innovation_consistency.cpp
   kalman.cpp
   kbest.cpp
   mode_transitions.cpp
@@ -15,3 +19,4 @@ add_library(handover_pha
 )
 add_library(handover::pha ALIAS handover_pha)
 target_link_libraries(handover_pha PUBLIC handover::core nlohmann_json::nlohmann_json)
+target_link_libraries(handover_pha PRIVATE Boost::headers)

@@ -32,7 +32,7 @@ void kalman_predict_sized(BlockGaussian& g, const BlockMatrix& Ad_block,
 
 template <int S, int P>
 double kalman_update_sized(BlockGaussian& g, const BlockVector& y, const BlockMatrix& C_block,
-                           const BlockMatrix& R_block) {
+                           const BlockMatrix& R_block, double* normalised_innovation_squared) {
   const Sized<P, S> C = C_block;
   const Sized<P, P> R = R_block;
   Sized<S, 1> mean = g.mean;
@@ -51,6 +51,7 @@ double kalman_update_sized(BlockGaussian& g, const BlockVector& y, const BlockMa
   double log_determinant = 0.0;
   for (int i = 0; i < innovation_covariance.rows(); ++i)
     log_determinant += 2.0 * std::log(factor.matrixLLT()(i, i));
+  if (normalised_innovation_squared) *normalised_innovation_squared = whitened.squaredNorm();
   mean.noalias() += gain * innovation;
   g.mean = mean;
   // Joseph form: P = (I − K C) P (I − K C)ᵀ + K R Kᵀ stays symmetric positive semi-definite.
@@ -71,11 +72,12 @@ double kalman_update_sized(BlockGaussian& g, const BlockVector& y, const BlockMa
 template void kalman_predict_sized<Eigen::Dynamic, Eigen::Dynamic>(BlockGaussian&, const BlockMatrix&,
                                                                    const BlockVector&, const BlockMatrix&);
 template double kalman_update_sized<Eigen::Dynamic, Eigen::Dynamic>(BlockGaussian&, const BlockVector&,
-                                                                    const BlockMatrix&, const BlockMatrix&);
+                                                                    const BlockMatrix&, const BlockMatrix&,
+                                                                    double*);
 template void kalman_predict_sized<2, 2>(BlockGaussian&, const BlockMatrix&, const BlockVector&,
                                          const BlockMatrix&);
 template double kalman_update_sized<2, 2>(BlockGaussian&, const BlockVector&, const BlockMatrix&,
-                                          const BlockMatrix&);
+                                          const BlockMatrix&, double*);
 
 void kalman_predict(BlockGaussian& g, const BlockMatrix& Ad, const BlockVector& forcing,
                     const BlockMatrix& Qd) {
@@ -85,6 +87,12 @@ void kalman_predict(BlockGaussian& g, const BlockMatrix& Ad, const BlockVector& 
 double kalman_update(BlockGaussian& g, const BlockVector& y, const BlockMatrix& C,
                      const BlockMatrix& R) {
   return kalman_update_sized<Eigen::Dynamic, Eigen::Dynamic>(g, y, C, R);
+}
+
+double kalman_update(BlockGaussian& g, const BlockVector& y, const BlockMatrix& C,
+                     const BlockMatrix& R, double& normalised_innovation_squared) {
+  return kalman_update_sized<Eigen::Dynamic, Eigen::Dynamic>(g, y, C, R,
+                                                             &normalised_innovation_squared);
 }
 
 }  // namespace handover

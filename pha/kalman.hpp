@@ -19,6 +19,9 @@ void kalman_predict(BlockGaussian& gaussian, const BlockMatrix& Ad, const BlockV
 // the Gaussian untouched) when the innovation covariance is not positive definite.
 double kalman_update(BlockGaussian& gaussian, const BlockVector& observation, const BlockMatrix& C,
                      const BlockMatrix& R);
+// The same, also giving the normalised innovation squared eᵀ S⁻¹ e (model consistency checks).
+double kalman_update(BlockGaussian& gaussian, const BlockVector& observation, const BlockMatrix& C,
+                     const BlockMatrix& R, double& normalised_innovation_squared);
 
 // The same two steps with the block's sizes known at compile time (Eigen::Dynamic: any size up to
 // the capacity). Instantiated for <Dynamic, Dynamic> (the functions above) and <2, 2> (one axis
@@ -28,6 +31,7 @@ void kalman_predict_sized(BlockGaussian& gaussian, const BlockMatrix& Ad, const 
                           const BlockMatrix& Qd);
 template <int States, int Observations>
 double kalman_update_sized(BlockGaussian& gaussian, const BlockVector& observation,
-                           const BlockMatrix& C, const BlockMatrix& R);
+                           const BlockMatrix& C, const BlockMatrix& R,
+                           double* normalised_innovation_squared = nullptr);
 
 }  // namespace handover

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/impedance_parameters.hpp"
+#include "pha/impedance_dynamics.hpp"
 
 namespace handover {
 namespace {
@@ -77,6 +78,8 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
   if (object_mass_kg) dynamics.has("object_mass_kg");  // overridden, but still a known key
   const double acceleration_density = dynamics.number("process_acceleration_density_m2_per_s3",
                                                       kNonNegative);
+  const Eigen::Vector3d bias_force =
+      dynamics.has("bias_force_N") ? dynamics.vector3("bias_force_N") : Eigen::Vector3d::Zero();
   const ConfigMap observation = dynamics.map("observation_noise");
   const double position_sigma = observation.number("position_sigma_m", kPositive);
   const double velocity_sigma = observation.number("velocity_sigma_m_per_s", kPositive);
@@ -89,22 +92,7 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
   model.state_names = {"x", "y", "z", "vx", "vy", "vz"};
   model.input_columns = {"xd1_x", "xd1_y", "xd1_z", "xd2_x", "xd2_y", "xd2_z"};
   model.observation_columns = {"pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z"};
-  model.dynamics.clear();
-  for (int mode = 0; mode < 3; ++mode) {
-    const bool held = mode != 0, both = mode == 2;
-    const double mass = p.wam2_mass_kg + (held ? object_mass : 0.0) + (both ? p.wam1_mass_kg : 0.0);
-    ModeDynamics d{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6),
-                   Eigen::VectorXd::Zero(6)};
-    for (int i = 0; i < 3; ++i) {
-      d.A(i, 3 + i) = 1.0;
-      d.A(3 + i, i) = -(p.wam2_stiffness_N_per_m[i] + (both ? p.wam1_stiffness_N_per_m[i] : 0.0)) / mass;
-      d.A(3 + i, 3 + i) = -(p.wam2_damping_N_s_per_m[i] + (both ? p.wam1_damping_N_s_per_m[i] : 0.0)) / mass;
-      d.B(3 + i, 3 + i) = p.wam2_stiffness_N_per_m[i] / mass;                  // K_P2 x_d2
-      if (both) d.B(3 + i, i) = p.wam1_stiffness_N_per_m[i] / mass;           // K_P1 x_d1
-    }
-    if (held) d.c(5) = -object_mass * p.gravity_m_per_s2 / mass;              // −m_obj g e_k
-    model.dynamics.push_back(d);
-  }
+  model.dynamics = impedance_mode_dynamics(p, object_mass, bias_force);
   model.C = Eigen::MatrixXd::Identity(6, 6);
   model.process_noise_density = Eigen::MatrixXd::Zero(6, 6);
   model.process_noise_density.diagonal().tail<3>().setConstant(acceleration_density);
@@ -148,6 +136,27 @@ void build_linear(PhaModel& model, const ConfigMap& dynamics) {
 }
 
 }  // namespace
+
+std::vector<ModeDynamics> impedance_mode_dynamics(const ImpedanceParameters& p, double object_mass,
+                                                  const Eigen::Vector3d& bias_force_N) {
+  std::vector<ModeDynamics> modes;
+  for (int mode = 0; mode < 3; ++mode) {
+    const bool held = mode != 0, both = mode == 2;
+    const double mass = p.wam2_mass_kg + (held ? object_mass : 0.0) + (both ? p.wam1_mass_kg : 0.0);
+    ModeDynamics d{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), Eigen::VectorXd::Zero(6)};
+    for (int i = 0; i < 3; ++i) {
+      d.A(i, 3 + i) = 1.0;
+      d.A(3 + i, i) = -(p.wam2_stiffness_N_per_m[i] + (both ? p.wam1_stiffness_N_per_m[i] : 0.0)) / mass;
+      d.A(3 + i, 3 + i) = -(p.wam2_damping_N_s_per_m[i] + (both ? p.wam1_damping_N_s_per_m[i] : 0.0)) / mass;
+      d.B(3 + i, 3 + i) = p.wam2_stiffness_N_per_m[i] / mass;                  // K_P2 x_d2
+      if (both) d.B(3 + i, i) = p.wam1_stiffness_N_per_m[i] / mass;           // K_P1 x_d1
+      d.c(3 + i) = bias_force_N[i] / mass;
+    }
+    if (held) d.c(5) -= object_mass * p.gravity_m_per_s2 / mass;              // −m_obj g e_k
+    modes.push_back(d);
+  }
+  return modes;
+}
 
 int PhaModel::mode_index(const std::string& name) const { return index_of(modes, name); }
 int PhaModel::command_index(const std::string& name) const { return index_of(commands, name); }

@@ -1,8 +1,10 @@
 add_executable(handover
   main.cpp
   command_check.cpp
+  command_compare.cpp
   command_estimate.cpp
   command_fig14.cpp
+  command_import.cpp
   command_plot.cpp
   command_simulate.cpp
   config_paths.cpp

@@ -78,7 +78,7 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--seed", options->seed, "Seed of the run's random streams")->capture_default_str();
   command->add_option("--trial", options->trial, "Trial index: the streams derive from (seed, trial)")
       ->capture_default_str();
-  command->add_option("--plant", options->plant, "Plant: endpoint")->capture_default_str();
+  command->add_option("--plant", options->plant, "Plant: endpoint, or replay (--config: the trace to replay)")->capture_default_str();
   command->add_option("--config", options->config,
                       "Plant config YAML (default: the shipped configs/plant_<plant>.yaml)");
   command->add_option("--task", options->task, "Task and scenarios YAML")->capture_default_str();

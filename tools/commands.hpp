@@ -9,5 +9,7 @@ void add_estimate_command(CLI::App& app);
 void add_fig14_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_import_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 
 }  // namespace handover::cli

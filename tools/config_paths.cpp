@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/replay/trace_plant.hpp"
 
 namespace handover::cli {
 
@@ -19,7 +20,14 @@ PlantChoice make_plant(const std::string& name, const std::string& config_path) 
     const double period = config.sample_period_s;
     return {std::make_unique<EndpointPlant>(std::move(config)), period};
   }
-  throw std::invalid_argument("unknown plant '" + name + "'; known: endpoint");
+  if (name == "replay") {  // the "config" of a replay is the recorded trace itself
+    if (config_path.empty())
+      throw std::invalid_argument("the replay plant needs a trace: give it as the plant's config file");
+    auto plant = std::make_unique<TracePlant>(TracePlant::load(config_path));
+    const double period = plant->sample_period_s();
+    return {std::move(plant), period};
+  }
+  throw std::invalid_argument("unknown plant '" + name + "'; known: endpoint, replay");
 }
 
 }  // namespace handover::cli

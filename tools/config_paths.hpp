@@ -14,7 +14,8 @@ struct PlantChoice {
   std::unique_ptr<Plant> plant;
   double sample_period_s = 0.1;
 };
-// Builds the named plant from its config file (the shipped one when `config_path` is empty).
+// Builds the named plant from its config file (the shipped one when `config_path` is empty);
+// for "replay" the config is the trace to replay.
 PlantChoice make_plant(const std::string& name, const std::string& config_path);
 
 }  // namespace handover::cli

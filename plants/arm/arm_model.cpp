@@ -100,6 +100,14 @@ Eigen::Vector3d ArmModel::tool_position_m(const JointVector& joint_angles_rad) c
   return {p.x(), p.y(), p.z()};
 }
 
+Eigen::Quaterniond ArmModel::tool_orientation(const JointVector& joint_angles_rad) const {
+  solvers_->set_angles(joint_angles_rad);
+  check(solvers_->forward_kinematics.JntToCart(solvers_->angles, solvers_->tool), "JntToCart");
+  double x = 0, y = 0, z = 0, w = 1;
+  solvers_->tool.M.GetQuaternion(x, y, z, w);
+  return Eigen::Quaterniond(w, x, y, z);
+}
+
 PositionJacobian ArmModel::position_jacobian(const JointVector& joint_angles_rad) const {
   solvers_->set_angles(joint_angles_rad);
   check(solvers_->jacobian_solver.JntToJac(solvers_->angles, solvers_->jacobian), "JntToJac");

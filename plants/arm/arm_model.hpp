@@ -2,6 +2,7 @@
 // Kinematics and rigid-body dynamics of one WAM4 in the world frame, through orocos-kdl:
 // tool position, position Jacobian, and the terms of M(q) q̈ + C(q, q̇) q̇ + g(q) = τ.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 
 #include "plants/arm/wam4_model.hpp"
@@ -27,6 +28,8 @@ class ArmModel {
 
   // Origin of the tool plate in the world frame.
   Eigen::Vector3d tool_position_m(const JointVector& joint_angles_rad) const;
+  // Orientation of the tool plate in the world frame.
+  Eigen::Quaterniond tool_orientation(const JointVector& joint_angles_rad) const;
   // ∂(tool position in world)/∂q.
   PositionJacobian position_jacobian(const JointVector& joint_angles_rad) const;
   MassMatrix mass_matrix(const JointVector& joint_angles_rad) const;
