@@ -4,6 +4,7 @@ add_library(handover_core
   csv.cpp
   error.cpp
   impedance_parameters.cpp
+  levenberg_marquardt.cpp
   modes.cpp
   random.cpp
   task.cpp

@@ -8,6 +8,7 @@ add_library(handover_pha
   flagged_mixture.cpp
   gpb2.cpp
   imm.cpp
+  impedance_calibration.cpp
   innovation_consistency.cpp
   kalman.cpp
   kbest.cpp

@@ -96,7 +96,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     after_estimate(trace.samples[k].time_s);
   }
   add_estimate_columns(trace, model, trial.estimates, phases);
-  trial.outcome = classify_outcome(trace);
+  if (trace.has_true_mode()) trial.outcome = classify_outcome(trace);
   trial.decided_at_s = executive.decided_at_s();
   return trial;
 }

@@ -2,6 +2,7 @@
 // One trial with the estimator in the loop: the plant runs the task, the estimator steps at
 // its own rate on what WAM2 would have (its observations, both set points, the hand commands;
 // never the plant's truth), and the task executive branches on the estimate.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,8 @@ struct OnlineTrialOptions {
 struct OnlineTrial {
   Trace trace;  // the plant's trace plus estimator and executive columns
   std::vector<EstimateRow> estimates;
-  TaskOutcome outcome = TaskOutcome::delivered;
+  // None when the plant knows no true mode (a replayed hardware recording).
+  std::optional<TaskOutcome> outcome;
   std::optional<double> decided_at_s;
 };
 

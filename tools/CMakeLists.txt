@@ -1,5 +1,6 @@
 add_executable(handover
   main.cpp
+  command_calibrate.cpp
   command_check.cpp
   command_compare.cpp
   command_estimate.cpp

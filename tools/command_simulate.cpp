@@ -51,6 +51,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
       modes += change.str();
     }
   }
+  if (modes.empty()) modes = "unknown (the plant records none)";
   text << "Simulated scenario '" << o.scenario << "' on the " << plant << " plant with a "
        << o.mass_kg << " kg object (seed " << o.seed << ", trial " << o.trial << "): "
        << trace.samples.size() << " samples over " << trace.samples.back().time_s
@@ -58,7 +59,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
        << worst_error * 100.0 << " cm (at " << worst_time
        << " s). The " << to_string(task.executive.policy) << " task executive "
        << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s) : std::string("never decided"))
-       << "; task outcome: " << to_string(trial.outcome) << ". Trace (with the online estimate) written to "
+       << "; task outcome: " << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ". Trace (with the online estimate) written to "
        << o.output << ".";
   return text.str();
 }

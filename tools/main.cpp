@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   handover::cli::add_plot_command(app);
   handover::cli::add_import_command(app);
   handover::cli::add_compare_command(app);
+  handover::cli::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

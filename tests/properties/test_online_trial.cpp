@@ -57,7 +57,7 @@ TEST_F(OnlineTrialTest, EachPolicyBranchHasItsKnownOutcome) {
                         Case{"slipped", estimate_driven, TaskOutcome::dropped}}) {
     const OnlineTrial trial = run(c.scenario, c.policy, 2.05, 0);
     EXPECT_EQ(trial.outcome, c.outcome) << c.scenario << " " << to_string(c.policy) << ": got "
-                                        << to_string(trial.outcome);
+                                        << (trial.outcome ? to_string(*trial.outcome) : "none");
   }
 }
 
