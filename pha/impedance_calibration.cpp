@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -123,10 +124,17 @@ CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std
       Eigen::VectorXd state = x.segment<6>(parameterisation.physical() + 6 * j);
       for (size_t k = segments[j].first; k <= segments[j].last; ++k) {
         if (k > segments[j].first) {
+          // Catmull-Rom through the samples around the step: the set points are smooth curves.
+          const size_t last = trace.samples.size() - 1;
+          const Eigen::VectorXd before = inputs_at(trace.samples[k >= 2 ? k - 2 : 0]);
           const Eigen::VectorXd from = inputs_at(trace.samples[k - 1]), to = inputs_at(trace.samples[k]);
+          const Eigen::VectorXd after = inputs_at(trace.samples[std::min(k + 1, last)]);
           for (int sub = 0; sub < options.substeps; ++sub) {
             const double w = (sub + 0.5) / options.substeps;  // input at the substep's middle
-            state = d.Ad * state + d.Bd * ((1 - w) * from + w * to) + d.cd;
+            const Eigen::VectorXd u =
+                from + 0.5 * w * ((to - before) + w * ((2.0 * before - 5.0 * from + 4.0 * to - after) +
+                                                       w * (3.0 * (from - to) + after - before)));
+            state = d.Ad * state + d.Bd * u + d.cd;
           }
         }
         const TraceSample& s = trace.samples[k];

@@ -24,8 +24,8 @@ struct CalibrationOptions {
   double minimum_segment_s = 2.0;       // shorter mode segments are not used
   double position_sigma_m = 0.001;      // residual weights: the encoders' noise
   double velocity_sigma_m_per_s = 0.01;
-  // Each step is simulated in this many substeps with the set points interpolated linearly
-  // between samples: holding them over a 0.1 s step biases K_D2 by about 8 % under fast moves.
+  // Each step is simulated in this many substeps with the set points interpolated between
+  // samples (Catmull-Rom): holding them over a 0.1 s step biases K_D2 by about 8 % under fast moves.
   int substeps = 10;
   LevenbergMarquardtOptions solver;
 };

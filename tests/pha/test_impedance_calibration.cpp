@@ -65,9 +65,7 @@ TEST(ImpedanceCalibration, RecoversKnownParametersFromAnEndpointPlantRun) {
   EXPECT_NEAR(s.estimate.wam2_mass_kg / truth.wam2_mass_kg, 1.0, 0.02) << s.BriefReport();
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(s.estimate.stiffness_N_per_m[i] / truth.wam2_stiffness_N_per_m[i], 1.0, 0.02) << s.BriefReport();
-    // Not yet 2 %: K_D2 comes out 2-5 % low (about 2 standard errors), most likely from the set
-    // point interpolated linearly between 0.1 s samples where the plant follows the quintic.
-    EXPECT_NEAR(s.estimate.damping_N_s_per_m[i] / truth.wam2_damping_N_s_per_m[i], 1.0, 0.05) << s.BriefReport();
+    EXPECT_NEAR(s.estimate.damping_N_s_per_m[i] / truth.wam2_damping_N_s_per_m[i], 1.0, 0.02) << s.BriefReport();
     EXPECT_NEAR(s.estimate.bias_force_N[i], 0.0, 0.1) << s.BriefReport();
     EXPECT_GT(s.standard_error.stiffness_N_per_m[i], 0.0);
   }
@@ -80,7 +78,7 @@ TEST(ImpedanceCalibration, WithoutHeldSegmentsTheMassIsHeld) {
   EXPECT_FALSE(s.mass_fitted);
   EXPECT_EQ(s.estimate.wam2_mass_kg, 3.0);
   // Only the ratios are identifiable: K_P2 / m2 comes out right.
-  EXPECT_NEAR(s.estimate.stiffness_N_per_m[0] / 3.0, 450.0 / 3.6, 0.03 * 450.0 / 3.6);
+  EXPECT_NEAR(s.estimate.stiffness_N_per_m[0] / 3.0, 450.0 / 3.6, 0.02 * 450.0 / 3.6);
 }
 
 TEST(ImpedanceCalibration, TheWrittenModelLoadsWithTheEstimate) {
