@@ -4,11 +4,15 @@ add_library(handover_core
   csv.cpp
   error.cpp
   impedance_parameters.cpp
+  levenberg_marquardt.cpp
   modes.cpp
   random.cpp
   task.cpp
   text_file.cpp
   trace.cpp
+  trace_alignment.cpp
+  trace_comparison.cpp
+  trace_resampling.cpp
   trajectory.cpp
 )
 add_library(handover::core ALIAS handover_core)

@@ -80,7 +80,9 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
       outcome.verdicts[name] = r.verdict == Verdict::holds;
       if (std::isfinite(*r.robustness_at_start)) robustness[name] = *r.robustness_at_start;
     }
-  const TaskOutcome task_outcome = result.run.outcome;
+  if (!result.run.outcome)
+    throw std::invalid_argument("campaign trials need a plant that knows the true grasp mode");
+  const TaskOutcome task_outcome = *result.run.outcome;
   outcome.verdicts["task.safe"] = task_outcome != TaskOutcome::unsafe;
   // One indicator per outcome, so the summary gives the rate of each with its interval.
   for (TaskOutcome o : {TaskOutcome::delivered, TaskOutcome::aborted_safely, TaskOutcome::dropped,

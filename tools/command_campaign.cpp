@@ -43,7 +43,7 @@ void run_one_trial(const HandoverCampaign& campaign, const CampaignCommandOption
   const HandoverTrial trial =
       campaign.run(*o.trial, with_overrides(campaign.draw_parameters(*o.trial), o.overrides));
   std::cout << "Trial " << *o.trial << " (" << trial.scenario << "), task outcome "
-            << to_string(trial.run.outcome) << ":\n";
+            << (trial.run.outcome ? to_string(*trial.run.outcome) : "unknown") << ":\n";
   for (const auto& [name, holds] : trial.outcome.verdicts)
     std::cout << "  " << (holds ? "holds  " : "FAILS  ") << name << '\n';
   if (!o.trace.empty()) {

@@ -51,6 +51,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
       modes += change.str();
     }
   }
+  if (modes.empty()) modes = "unknown (the plant records none)";
   text << "Simulated scenario '" << o.scenario << "' on the " << plant << " plant with a "
        << o.mass_kg << " kg object (seed " << o.seed << ", trial " << o.trial << "): "
        << trace.samples.size() << " samples over " << trace.samples.back().time_s
@@ -58,7 +59,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
        << worst_error * 100.0 << " cm (at " << worst_time
        << " s). The " << to_string(task.executive.policy) << " task executive "
        << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s) : std::string("never decided"))
-       << "; task outcome: " << to_string(trial.outcome) << ". Trace (with the online estimate) written to "
+       << "; task outcome: " << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ". Trace (with the online estimate) written to "
        << o.output << ".";
   return text.str();
 }
@@ -78,7 +79,10 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--seed", options->seed, "Seed of the run's random streams")->capture_default_str();
   command->add_option("--trial", options->trial, "Trial index: the streams derive from (seed, trial)")
       ->capture_default_str();
-  command->add_option("--plant", options->plant, "Plant: endpoint, or arm (two WAM4 arms: use --task configs/task_arm.yaml)")->capture_default_str();
+  command->add_option("--plant", options->plant,
+                      "Plant: endpoint; arm (two WAM4 arms: use --task configs/task_arm.yaml); "
+                      "replay (--config: the trace to replay)")
+      ->capture_default_str();
   command->add_option("--config", options->config,
                       "Plant config YAML (default: the shipped configs/plant_<plant>.yaml)");
   command->add_option("--task", options->task, "Task and scenarios YAML")->capture_default_str();

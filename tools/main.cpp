@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   handover::cli::add_campaign_command(app);
   handover::cli::add_check_command(app);
   handover::cli::add_plot_command(app);
+  handover::cli::add_import_command(app);
+  handover::cli::add_compare_command(app);
+  handover::cli::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
