@@ -9,6 +9,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(HANDOVER_BUILD_TESTS "Build the unit and property tests" ON)
 option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(HANDOVER_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -38,4 +39,12 @@ endif()
 if(HANDOVER_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(HANDOVER_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HANDOVER_BUILD_FUZZERS needs clang++ (libFuzzer); configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ or use scripts/fuzz.sh")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -7,6 +7,7 @@ add_library(handover_core
   modes.cpp
   random.cpp
   task.cpp
+  text_file.cpp
   trace.cpp
   trajectory.cpp
 )

@@ -24,4 +24,8 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Throws the InputError AtomicFile(path) would, leaving nothing behind: a command checks its
+// outputs before its work, so a bad -o fails at once and never after a long run.
+void check_writable(const std::string& path);
+
 }  // namespace handover

@@ -1,15 +1,27 @@
 #include "core/config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "core/text_file.hpp"
 
 namespace handover {
 namespace {
 
+// A mapping key as text; YAML also allows lists and maps as keys, which no config uses.
+std::string key_text(const YAML::Node& key, const std::string& file, const std::string& path) {
+  if (!key.IsScalar())
+    throw InputError(file, key.Mark().is_null() ? 0 : key.Mark().line + 1, path,
+                     "expected a name as key, found a list or mapping");
+  return key.Scalar();
+}
+
+// Interval notation; kPositive's smallest double is shown as an open 0, not as 2.22507e-308.
 std::string describe(const Range& range) {
   std::ostringstream text;
-  text << "[" << range.min << ", " << range.max << "]";
+  if (range.min == kPositive.min) text << "(0";
+  else text << "[" << range.min;
+  text << ", " << range.max << (std::isinf(range.max) ? ")" : "]");
   return text.str();
 }
 
@@ -19,11 +31,7 @@ ConfigMap::ConfigMap(YAML::Node node, std::shared_ptr<const std::string> file, s
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 ConfigMap ConfigMap::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_text(text.str(), path);
+  return load_text(read_text_file(path), path);
 }
 
 ConfigMap ConfigMap::load_text(const std::string& text, const std::string& name) {
@@ -192,7 +200,7 @@ std::vector<ConfigMap> ConfigMap::map_list(const std::string& key) const {
 std::vector<std::string> ConfigMap::keys() const {
   std::vector<std::string> names;
   for (const auto& entry : node_) {
-    names.push_back(entry.first.as<std::string>());
+    names.push_back(key_text(entry.first, *file_, path_));
     used_.insert(names.back());
   }
   return names;
@@ -200,7 +208,7 @@ std::vector<std::string> ConfigMap::keys() const {
 
 void ConfigMap::reject_unknown_keys() const {
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = key_text(entry.first, *file_, path_);
     if (!used_.count(key))
       throw InputError(*file_, line_of(entry.first), field(key), "unknown key");
   }

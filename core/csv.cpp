@@ -2,9 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace handover {
 namespace {
@@ -23,20 +23,19 @@ std::vector<std::string> split_fields(std::string_view line) {
   }
 }
 
-std::vector<CsvRow> read_lines(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open file for reading");
+std::vector<CsvRow> split_lines(std::string_view text, const std::string& name) {
   std::vector<CsvRow> rows;
-  std::string line;
   int number = 0;
-  while (std::getline(in, line)) {
+  while (!text.empty()) {
+    const size_t newline = text.find('\n');
+    std::string_view line = text.substr(0, newline);
+    text = newline == std::string_view::npos ? std::string_view() : text.substr(newline + 1);
     ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty()) continue;
     rows.push_back({number, split_fields(line)});
   }
-  if (in.bad()) throw InputError(path, number, "", "read error");
-  if (rows.empty()) throw InputError(path, 0, "", "file is empty");
+  if (rows.empty()) throw InputError(name, 0, "", "file is empty");
   return rows;
 }
 
@@ -56,18 +55,20 @@ int CsvTable::column(std::string_view name) const {
   throw InputError(file, 1, std::string(name), "missing column");
 }
 
-CsvTable read_csv(const std::string& path) {
-  std::vector<CsvRow> lines = read_lines(path);
-  CsvTable table{path, std::move(lines.front().fields), {}};
-  if (lines.front().line != 1) throw InputError(path, 1, "", "missing header line");
+CsvTable parse_csv(std::string_view text, const std::string& name) {
+  std::vector<CsvRow> lines = split_lines(text, name);
+  CsvTable table{name, std::move(lines.front().fields), {}};
+  if (lines.front().line != 1) throw InputError(name, 1, "", "missing header line");
   table.rows.assign(std::make_move_iterator(lines.begin() + 1),
                     std::make_move_iterator(lines.end()));
   check_widths(table, table.header.size());
   return table;
 }
 
+CsvTable read_csv(const std::string& path) { return parse_csv(read_text_file(path), path); }
+
 CsvTable read_csv_headerless(const std::string& path) {
-  CsvTable table{path, {}, read_lines(path)};
+  CsvTable table{path, {}, split_lines(read_text_file(path), path)};
   check_widths(table, table.rows.front().fields.size());
   return table;
 }

@@ -23,6 +23,8 @@ struct CsvTable {
 // Reads a table whose first line is a header. Rejects an empty file, a missing header and
 // rows whose field count differs from the header's (a truncated line, for instance).
 CsvTable read_csv(const std::string& path);
+// The same from text already in memory (tests, fuzzing); `name` stands for the file in messages.
+CsvTable parse_csv(std::string_view text, const std::string& name);
 
 // Reads a table that has no header row (e.g. libbarrett's exportCSV); `header` stays empty and
 // all rows must have the same number of fields as the first.

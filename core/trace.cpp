@@ -5,6 +5,7 @@
 #include "core/atomic_file.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace handover {
 namespace {
@@ -53,14 +54,16 @@ bool Trace::has_true_mode() const {
                                          [](const TraceSample& s) { return s.mode.has_value(); });
 }
 
-Trace read_trace(const std::string& path) {
-  const CsvTable table = read_csv(path);
+Trace read_trace(const std::string& path) { return parse_trace(read_text_file(path), path); }
+
+Trace parse_trace(std::string_view text, const std::string& name) {
+  const CsvTable table = parse_csv(text, name);
   const auto& standard = trace_standard_columns();
   if (table.header.size() < standard.size() ||
       !std::equal(standard.begin(), standard.end(), table.header.begin())) {
     for (size_t i = 0; i < standard.size(); ++i)
       if (i >= table.header.size() || table.header[i] != standard[i])
-        throw InputError(path, 1, standard[i],
+        throw InputError(name, 1, standard[i],
                          "header must start with the standard columns; expected '" +
                              standard[i] + "' as column " + std::to_string(i + 1));
   }
@@ -71,7 +74,7 @@ Trace read_trace(const std::string& path) {
     TraceSample sample;
     sample.time_s = parse_number(table, row, 0);
     if (!trace.samples.empty() && sample.time_s <= trace.samples.back().time_s)
-      throw InputError(path, row.line, "time",
+      throw InputError(name, row.line, "time",
                        "times must increase strictly; " + row.fields[0] + " follows " +
                            format_number(trace.samples.back().time_s));
     read_vector(table, row, 1, sample.position_m);
@@ -81,14 +84,14 @@ Trace read_trace(const std::string& path) {
     if (const std::string& text = row.fields[kCommandColumn]; !text.empty()) {
       sample.command = parse_hand_command(text);
       if (!sample.command)
-        throw InputError(path, row.line, "command",
+        throw InputError(name, row.line, "command",
                          "unknown command '" + text + "'; expected blank or one of " +
                              hand_command_names());
     }
     if (const std::string& text = row.fields[kModeColumn]; !text.empty()) {
       sample.mode = parse_grasp_mode(text);
       if (!sample.mode)
-        throw InputError(path, row.line, "mode",
+        throw InputError(name, row.line, "mode",
                          "unknown mode '" + text + "'; expected blank or one of " +
                              grasp_mode_names());
     }

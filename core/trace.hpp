@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/modes.hpp"
@@ -43,6 +44,8 @@ const std::vector<std::string>& trace_standard_columns();
 
 // Reads and validates a trace CSV; throws InputError naming file, line and column.
 Trace read_trace(const std::string& path);
+// The same from CSV text; `name` stands for the file in messages.
+Trace parse_trace(std::string_view text, const std::string& name);
 // Writes atomically (temporary file, then rename); numbers round-trip exactly.
 void write_trace(const Trace& trace, const std::string& path);
 

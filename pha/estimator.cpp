@@ -11,6 +11,35 @@
 #include "pha/kbest.hpp"
 
 namespace handover {
+namespace {
+
+// Below this a likelihood is no longer a normal double: exp() of it is subnormal or zero, so
+// no hypothesis explains the observation and their relative weights mean nothing.
+const double kUnderflowLogLikelihood = std::log(std::numeric_limits<double>::min());
+
+// Necessary for positive definiteness and cheap (no factorisation, no heap): a finite,
+// positive diagonal and every correlation within [−1, 1].
+bool plausibly_positive_definite(const BlockMatrix& covariance) {
+  for (int i = 0; i < covariance.rows(); ++i) {
+    if (!std::isfinite(covariance(i, i)) || covariance(i, i) <= 0.0) return false;
+    for (int j = 0; j < i; ++j)
+      if (!(covariance(i, j) * covariance(i, j) <= covariance(i, i) * covariance(j, j)))
+        return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* to_string(Recovery recovery) {
+  switch (recovery) {
+    case Recovery::none: return "none";
+    case Recovery::likelihood_underflow: return "likelihood_underflow";
+    case Recovery::covariance_lost: return "covariance_lost";
+    case Recovery::non_finite_estimate: return "non_finite_estimate";
+  }
+  return "unknown";
+}
 
 StepCommand CommandClock::advance(int command) {
   const bool new_run = command >= 0 && command != previous_;
@@ -40,14 +69,14 @@ HybridEstimator::HybridEstimator(const DiscreteModel& model, bool fixed_size_blo
   estimate_.state_covariance = Eigen::MatrixXd::Zero(n, n);
   forcing_.resize(model.modes.size() * model.blocks.size());
   deviation_ = Eigen::VectorXd::Zero(n);
+  outcome_pending_ = Eigen::VectorXd::Zero(model.model.mode_count());
+  previous_mode_probabilities_ = outcome_pending_;
+  previous_outcome_pending_ = outcome_pending_;
 }
 
-void HybridEstimator::initialise(const Eigen::Ref<const Eigen::VectorXd>& observation) {
-  if (observation.size() != model_.model.observation_size())
-    throw std::invalid_argument("observation has the wrong size");
-  clock_.reset();
+HybridGaussian HybridEstimator::condition_prior(
+    const Eigen::Ref<const Eigen::VectorXd>& observation) const {
   HybridGaussian gaussian;
-  double log_likelihood = 0.0;
   for (size_t b = 0; b < model_.blocks.size(); ++b) {
     const StateBlock& block = model_.blocks[b];
     BlockGaussian& g = gaussian.blocks[b];
@@ -57,15 +86,28 @@ void HybridEstimator::initialise(const Eigen::Ref<const Eigen::VectorXd>& observ
     g.covariance = block.initial_covariance;
     BlockVector y(block.observations.size());
     for (size_t i = 0; i < block.observations.size(); ++i) y[i] = observation[block.observations[i]];
-    log_likelihood += kalman_update(g, y, block.C, block.R);
+    kalman_update(g, y, block.C, block.R);
   }
-  do_initialise(gaussian, log_likelihood);
+  return gaussian;
+}
+
+void HybridEstimator::initialise(const Eigen::Ref<const Eigen::VectorXd>& observation) {
+  if (observation.size() != model_.model.observation_size())
+    throw std::invalid_argument("observation has the wrong size");
+  if (!observation.allFinite()) throw std::invalid_argument("observation is not finite");
+  clock_.reset();
+  outcome_pending_.setZero();
+  do_initialise(condition_prior(observation), model_.model.initial_mode_probabilities,
+                outcome_pending_);
+  estimate_.recovered = Recovery::none;
 }
 
 void HybridEstimator::step(int command, const Eigen::Ref<const Eigen::VectorXd>& input,
                            const Eigen::Ref<const Eigen::VectorXd>& observation) {
   if (command >= static_cast<int>(model_.model.commands.size()))
     throw std::invalid_argument("command index out of range");
+  if (!observation.allFinite() || !input.allFinite())
+    throw std::invalid_argument("observation or input is not finite");
   const size_t blocks = model_.blocks.size();
   for (size_t mode = 0; mode < model_.modes.size(); ++mode) {
     const DiscreteMode& d = model_.modes[mode];
@@ -83,10 +125,43 @@ void HybridEstimator::step(int command, const Eigen::Ref<const Eigen::VectorXd>&
     for (size_t i = 0; i < block.observations.size(); ++i)
       observation_[b][i] = observation[block.observations[i]];
   }
+  previous_mode_probabilities_ = estimate_.mode_probabilities;
+  previous_outcome_pending_ = outcome_pending_;
+  best_log_likelihood_ = -std::numeric_limits<double>::infinity();
+  covariance_lost_ = false;
   do_step(command);
+  estimate_.recovered = diagnose();
+  if (estimate_.recovered != Recovery::none) recover(estimate_.recovered, observation);
 }
 
-double HybridEstimator::propagate(HybridGaussian& gaussian, int mode) const {
+Recovery HybridEstimator::diagnose() const {
+  if (covariance_lost_) return Recovery::covariance_lost;
+  // NaN log-likelihoods never raise the best above −∞, so all-NaN counts as underflow.
+  if (!(best_log_likelihood_ >= kUnderflowLogLikelihood)) return Recovery::likelihood_underflow;
+  const EstimateStep& e = estimate_;
+  if (!e.mode_probabilities.allFinite() || !e.state_mean.allFinite() ||
+      !e.state_covariance.allFinite() || !std::isfinite(e.captured_mass))
+    return Recovery::non_finite_estimate;
+  return Recovery::none;
+}
+
+// Starts afresh from this observation, as initialise() does, keeping what is still known about
+// the modes: the marginals and pending outcomes before the step if they are a distribution,
+// else the prior. The command clock runs on.
+void HybridEstimator::recover(Recovery reason,
+                              const Eigen::Ref<const Eigen::VectorXd>& observation) {
+  const Eigen::VectorXd& previous = previous_mode_probabilities_;
+  const bool usable = previous.allFinite() && previous.minCoeff() >= 0.0 &&
+                      std::abs(previous.sum() - 1.0) < 1e-6 &&
+                      previous_outcome_pending_.allFinite();
+  if (!usable) previous_outcome_pending_.setZero();
+  do_initialise(condition_prior(observation),
+                usable ? previous : model_.model.initial_mode_probabilities,
+                previous_outcome_pending_);
+  estimate_.recovered = reason;
+}
+
+double HybridEstimator::propagate(HybridGaussian& gaussian, int mode) {
   const size_t blocks = model_.blocks.size();
   double log_likelihood = 0.0;
   for (size_t b = 0; b < blocks; ++b) {
@@ -100,7 +175,9 @@ double HybridEstimator::propagate(HybridGaussian& gaussian, int mode) const {
       kalman_predict(g, block.Ad[mode], forcing, block.Qd[mode]);
       log_likelihood += kalman_update(g, observation_[b], block.C, block.R);
     }
+    covariance_lost_ = covariance_lost_ || !plausibly_positive_definite(g.covariance);
   }
+  best_log_likelihood_ = std::max(best_log_likelihood_, log_likelihood);
   return log_likelihood;
 }
 
@@ -110,11 +187,13 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
   e.state_mean.setZero();
   e.state_covariance.setZero();
   e.hypotheses = 0;
+  outcome_pending_.setZero();
   for (const Hypothesis& h : hypotheses) {
     const double w = std::exp(h.log_weight);
     if (w == 0.0) continue;  // impossible states (IMM, GPB2) hold stale Gaussians
     ++e.hypotheses;
     e.mode_probabilities[h.mode] += w;
+    outcome_pending_[h.mode] += w * h.pending;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
       const auto& states = model_.blocks[b].states;
       for (size_t i = 0; i < states.size(); ++i) e.state_mean[states[i]] += w * h.gaussian.blocks[b].mean[i];
@@ -136,6 +215,8 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
     }
     e.state_covariance.noalias() += w * deviation * deviation.transpose();
   }
+  for (int m = 0; m < outcome_pending_.size(); ++m)
+    if (e.mode_probabilities[m] > 0.0) outcome_pending_[m] /= e.mode_probabilities[m];
   e.mode_probabilities.maxCoeff(&e.map_mode);
   e.captured_mass = captured_mass;
 }

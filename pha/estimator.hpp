@@ -30,6 +30,16 @@ struct Hypothesis {
   uint64_t recent_modes = 0;  // kbest-merge: the last modes, base-(mode count) digits
 };
 
+// Why a step re-initialised from its observation instead of keeping the filter's result
+// (numerical guards, checked after every step).
+enum class Recovery {
+  none,
+  likelihood_underflow,  // every hypothesis gave the observation a likelihood that underflows
+  covariance_lost,       // a hypothesis's covariance stopped being positive definite
+  non_finite_estimate,   // the mode probabilities, mean or covariance held NaN or infinity
+};
+const char* to_string(Recovery recovery);
+
 struct EstimateStep {
   int map_mode = 0;                       // argmax of the mode marginals
   Eigen::VectorXd mode_probabilities;     // marginal probability of each mode
@@ -37,6 +47,7 @@ struct EstimateStep {
   Eigen::MatrixXd state_covariance;       // its covariance (mixture, spread of means included)
   double captured_mass = 1.0;  // share of all successors' weight the kept hypotheses hold
   int hypotheses = 0;
+  Recovery recovered = Recovery::none;  // this step re-initialised from its observation
 };
 
 // When a command's single outcome falls inside its window (MODEL.md): with N = the model's
@@ -73,7 +84,9 @@ class HybridEstimator {
   // Conditions the prior on the first observation.
   void initialise(const Eigen::Ref<const Eigen::VectorXd>& observation);
   // One step of Δt: `command` (model index, −1 for none) and `input` u held over the step,
-  // then the observation at its end.
+  // then the observation at its end. A step whose result is numerically broken (see Recovery)
+  // is replaced by the prior conditioned on this observation, with the mode probabilities of
+  // the step before; estimate().recovered says so and why.
   void step(int command, const Eigen::Ref<const Eigen::VectorXd>& input,
             const Eigen::Ref<const Eigen::VectorXd>& observation);
   const EstimateStep& estimate() const { return estimate_; }
@@ -82,8 +95,8 @@ class HybridEstimator {
 
  protected:
   // Predicts one hypothesis's Gaussian in `mode` with this step's forcing and conditions it on
-  // the observation; returns the log-likelihood.
-  double propagate(HybridGaussian& gaussian, int mode) const;
+  // the observation; returns the log-likelihood (and notes it for the numerical guards).
+  double propagate(HybridGaussian& gaussian, int mode);
   // Fills the estimate from hypotheses whose weights are normalised (they sum to 1).
   void summarise(std::span<const Hypothesis> hypotheses, double captured_mass);
 
@@ -92,13 +105,30 @@ class HybridEstimator {
   EstimateStep estimate_;
 
  private:
-  virtual void do_initialise(const HybridGaussian& gaussian, double log_likelihood) = 0;
+  // Starts from `gaussian` in each mode of nonzero probability (they sum to 1), in mode m with
+  // probability outcome_pending[m] that the current command's outcome is still to come.
+  virtual void do_initialise(const HybridGaussian& gaussian,
+                             const Eigen::VectorXd& mode_probabilities,
+                             const Eigen::VectorXd& outcome_pending) = 0;
   virtual void do_step(int command) = 0;
+
+  // The prior conditioned on `observation`, block by block.
+  HybridGaussian condition_prior(const Eigen::Ref<const Eigen::VectorXd>& observation) const;
+  Recovery diagnose() const;
+  void recover(Recovery reason, const Eigen::Ref<const Eigen::VectorXd>& observation);
 
   bool fixed_size_blocks_;
   std::vector<BlockVector> forcing_;        // per mode and block: Bd u + cd for this step
   std::array<BlockVector, kMaxBlocks> observation_;
   Eigen::VectorXd deviation_;  // scratch for summarise()
+  // Per mode, the probability that the current command's outcome is still to come (filled by
+  // summarise, zero after initialise): what a recovery must keep besides the marginals.
+  Eigen::VectorXd outcome_pending_;
+  // Numerical guards over the current step.
+  Eigen::VectorXd previous_mode_probabilities_;
+  Eigen::VectorXd previous_outcome_pending_;
+  double best_log_likelihood_ = 0.0;
+  bool covariance_lost_ = false;
 };
 
 // log(Σ exp(values)) without overflow.

@@ -10,11 +10,16 @@ ExactEstimator::ExactEstimator(const DiscreteModel& model, bool fixed_size_block
                                size_t max_hypotheses)
     : HybridEstimator(model, fixed_size_blocks), max_hypotheses_(max_hypotheses) {}
 
-void ExactEstimator::do_initialise(const HybridGaussian& gaussian, double) {
+void ExactEstimator::do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& prior,
+                                   const Eigen::VectorXd& outcome_pending) {
   hypotheses_.clear();
-  const Eigen::VectorXd& prior = model_.model.initial_mode_probabilities;
+  // The pending flag is explicit here: a mode splits into its done and pending trajectories.
   for (int mode = 0; mode < prior.size(); ++mode)
-    if (prior[mode] > 0.0) hypotheses_.push_back({mode, std::log(prior[mode]), 0.0, gaussian});
+    for (const double pending : {0.0, 1.0}) {
+      const double share = pending == 1.0 ? outcome_pending[mode] : 1.0 - outcome_pending[mode];
+      if (prior[mode] * share > 0.0)
+        hypotheses_.push_back({mode, std::log(prior[mode] * share), pending, gaussian});
+    }
   summarise(hypotheses_, 1.0);
 }
 

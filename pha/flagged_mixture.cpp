@@ -21,13 +21,14 @@ FlaggedMixtureEstimator::FlaggedMixtureEstimator(const DiscreteModel& model, boo
   log_weights_.resize(n);
 }
 
-void FlaggedMixtureEstimator::do_initialise(const HybridGaussian& gaussian, double) {
-  const Eigen::VectorXd& prior = model_.model.initial_mode_probabilities;
+void FlaggedMixtureEstimator::do_initialise(const HybridGaussian& gaussian,
+                                            const Eigen::VectorXd& prior,
+                                            const Eigen::VectorXd& outcome_pending) {
   for (Hypothesis& s : states_) {
     s.gaussian = gaussian;  // every state holds a finite Gaussian, so zero weights sum safely
-    s.log_weight = s.pending == 0.0 && prior[s.mode] > 0.0
-                       ? std::log(prior[s.mode])
-                       : -std::numeric_limits<double>::infinity();
+    const double share = s.pending == 1.0 ? outcome_pending[s.mode] : 1.0 - outcome_pending[s.mode];
+    s.log_weight = prior[s.mode] * share > 0.0 ? std::log(prior[s.mode] * share)
+                                               : -std::numeric_limits<double>::infinity();
   }
   for (Hypothesis& s : next_) s.gaussian = gaussian;
   summarise(states_, 1.0);

@@ -28,7 +28,9 @@ class FlaggedMixtureEstimator : public HybridEstimator {
   Eigen::MatrixXd transition_;      // transition_(from, to) over augmented states, this step
 
  private:
-  void do_initialise(const HybridGaussian& gaussian, double log_likelihood) override;
+  void do_initialise(const HybridGaussian& gaussian,
+                     const Eigen::VectorXd& mode_probabilities,
+                     const Eigen::VectorXd& outcome_pending) override;
 
   std::vector<double> component_log_weights_;
   std::vector<WeightedGaussian> components_;

@@ -32,12 +32,13 @@ KBestEstimator::KBestEstimator(const DiscreteModel& model, const KBestOptions& o
   components_.reserve(capacity);
 }
 
-void KBestEstimator::do_initialise(const HybridGaussian& gaussian, double) {
+void KBestEstimator::do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& prior,
+                                   const Eigen::VectorXd& outcome_pending) {
   successors_.clear();
-  const Eigen::VectorXd& prior = model_.model.initial_mode_probabilities;
   for (int mode = 0; mode < prior.size(); ++mode)
     if (prior[mode] > 0.0)
-      successors_.push_back({mode, std::log(prior[mode]), 0.0, gaussian, static_cast<uint64_t>(mode)});
+      successors_.push_back({mode, std::log(prior[mode]), outcome_pending[mode], gaussian,
+                             static_cast<uint64_t>(mode)});
   // The prior's modes are equally likely to have produced the first observation.
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) log_weights_[i] = successors_[i].log_weight;

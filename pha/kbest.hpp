@@ -25,7 +25,9 @@ class KBestEstimator final : public HybridEstimator {
   int k() const { return k_; }
 
  private:
-  void do_initialise(const HybridGaussian& gaussian, double log_likelihood) override;
+  void do_initialise(const HybridGaussian& gaussian,
+                     const Eigen::VectorXd& mode_probabilities,
+                     const Eigen::VectorXd& outcome_pending) override;
   void do_step(int command) override;
   void merge_shared_histories();
   void keep_best(double total_log_weight);

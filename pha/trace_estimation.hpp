@@ -39,6 +39,7 @@ struct EstimateRow {
   Eigen::VectorXd mode_probabilities;
   Eigen::VectorXd state_mean;
   double captured_mass = 1.0;
+  Recovery recovered = Recovery::none;
 };
 
 // Initialises on the first sample, then steps once per later sample, the command of the step's
@@ -49,7 +50,8 @@ std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const Estima
 // processes sharing the core, unlike a wall clock).
 double time_steps(HybridEstimator& estimator, const EstimatorInputs& inputs);
 
-// est.csv: time,map_mode,p_<mode>...,<state names>...,captured_mass (written atomically).
+// est.csv: time,map_mode,p_<mode>...,<state names>...,captured_mass,recovered (written
+// atomically); recovered is 1 where the step re-initialised from its observation, else 0.
 void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows,
                      const std::string& path);
 

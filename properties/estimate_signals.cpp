@@ -1,5 +1,6 @@
 #include "properties/estimate_signals.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -75,11 +76,16 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
 
   // Probabilities and captured mass keep their names; the other columns are states.
   const int captured_column = csv.column("captured_mass");
+  // Older est.csv files have no recovered column.
+  const bool has_recovered =
+      std::find(csv.header.begin(), csv.header.end(), "recovered") != csv.header.end();
+  const int recovered_column = has_recovered ? csv.column("recovered") : -1;
   std::vector<std::pair<std::string, int>> numeric_columns;
   for (int c = 0; c < static_cast<int>(csv.header.size()); ++c) {
     if (c == time_column || c == map_column) continue;
     const std::string& name = csv.header[c];
-    const bool keeps_name = c == captured_column || starts_with(name, kProbabilityPrefix);
+    const bool keeps_name =
+        c == captured_column || c == recovered_column || starts_with(name, kProbabilityPrefix);
     numeric_columns.emplace_back(keeps_name ? name : kStatePrefix + name, c);
   }
   table->add_mode("map_mode", std::move(categories), std::move(map_modes));
@@ -95,7 +101,8 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
 }
 
 bool is_estimate_signal(std::string_view name) {
-  return name == "map_mode" || name == "captured_mass" || name == "estimate_error" ||
+  return name == "map_mode" || name == "captured_mass" || name == "recovered" ||
+         name == "estimate_error" ||
          starts_with(name, kProbabilityPrefix) || starts_with(name, kStatePrefix);
 }
 

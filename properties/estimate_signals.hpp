@@ -14,8 +14,9 @@ SignalTable make_run_signal_table(const Trace& trace);
 
 // Adds an est.csv (see pha/trace_estimation.hpp) to a table made from the trace it was
 // computed from: `map_mode` (mode signal: empty, WAM2, both), every `p_<mode>`, each state
-// column under the prefix `est_` (est_x ...), `captured_mass` and, when the states include x, y
-// and z, `estimate_error` = |est position - pos| (Euclidean, metres).
+// column under the prefix `est_` (est_x ...), `captured_mass`, `recovered` (when present: 1
+// where the estimator re-initialised) and, when the states include x, y and z,
+// `estimate_error` = |est position - pos| (Euclidean, metres).
 // Throws InputError naming the file, line and field: a missing time or map_mode column, a time
 // that differs from the trace's at the same sample, a row count that differs from the trace's,
 // an unknown map_mode, a number that is not finite.

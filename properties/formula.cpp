@@ -1,5 +1,6 @@
 #include "properties/formula.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -10,8 +11,12 @@
 namespace handover {
 namespace {
 
-// Deeper nesting than this is rejected rather than risking the parser's stack.
+// Formulas whose tree is deeper than this are rejected.
 constexpr int kMaximumNesting = 200;
+// The parser's own recursion limit, which keeps its stack bounded whatever the text. It is
+// counted in guarded calls, and to_string's fully parenthesised text of a tree spends at most 3
+// of them per tree level, so every formula the parser accepts prints to text it accepts again.
+constexpr int kMaximumRecursion = 4 * kMaximumNesting;
 
 enum class TokenKind {
   identifier,
@@ -184,7 +189,7 @@ class Parser {
   class Nesting {
    public:
     explicit Nesting(Parser& parser) : parser_(parser) {
-      if (++parser_.depth_ > kMaximumNesting)
+      if (++parser_.depth_ > kMaximumRecursion)
         throw FormulaError(
             parser_.peek().position,
             "formula nests deeper than " + std::to_string(kMaximumNesting) + " levels");
@@ -213,6 +218,12 @@ class Parser {
   }
 
   int add(FormulaNode node) {
+    const auto depth_of = [&](int child) { return child < 0 ? 0 : tree_depths_[child]; };
+    const int depth = 1 + std::max(depth_of(node.left), depth_of(node.right));
+    if (depth > kMaximumNesting)
+      throw FormulaError(node.position, "formula nests deeper than " +
+                                            std::to_string(kMaximumNesting) + " levels");
+    tree_depths_.push_back(depth);
     formula_.nodes.push_back(std::move(node));
     return formula_.root();
   }
@@ -432,6 +443,7 @@ class Parser {
   std::size_t next_ = 0;
   int depth_ = 0;
   Formula formula_;
+  std::vector<int> tree_depths_;  // per node of formula_: levels of the subtree it roots
 };
 
 std::string_view operator_text(NodeKind kind) {

@@ -38,6 +38,7 @@ void add_check_command(CLI::App& app) {
                       "Estimates CSV from `handover estimate` on this trace");
   command->add_option("--json", options->json, "Also write the results as JSON here");
   command->callback([options] {
+    if (!options->json.empty()) check_writable(options->json);
     const PropertySuite suite = PropertySuite::load_file(options->suite);
     SignalTable table = make_run_signal_table(read_trace(options->trace));
     if (!options->estimates.empty()) add_estimate_signals(options->estimates, &table);

@@ -1,5 +1,6 @@
 // handover estimate: WAM2's grasp mode estimated over a recorded trace, scored against the
 // trace's true mode where it has one.
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -42,6 +43,17 @@ void print_score(const EstimateScore& score, const PhaModel& model) {
   }
 }
 
+// The numerical guards' work, if any: a user should know the estimate was restarted.
+void print_recoveries(const std::vector<EstimateRow>& rows) {
+  const auto recovered = [](const EstimateRow& row) { return row.recovered != Recovery::none; };
+  const auto first = std::find_if(rows.begin(), rows.end(), recovered);
+  if (first == rows.end()) return;
+  std::cout << "Warning: the estimator re-initialised from the observation at "
+            << std::count_if(rows.begin(), rows.end(), recovered)
+            << " steps (column 'recovered'); the first at " << first->time_s
+            << " s: " << to_string(first->recovered) << ".\n";
+}
+
 }  // namespace
 
 void add_estimate_command(CLI::App& app) {
@@ -67,6 +79,8 @@ void add_estimate_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--summary", options->summary, "Also write the score as JSON here");
   command->callback([options] {
+    check_writable(options->output);
+    if (!options->summary.empty()) check_writable(options->summary);
     const PhaModel model = PhaModel::load(options->model, options->mass_kg);
     const DiscreteModel discrete = discretise(model);
     const Trace trace = read_trace(options->trace);
@@ -79,6 +93,7 @@ void add_estimate_command(CLI::App& app) {
                     ? " (k = " + std::to_string(options->estimator_options.k) + ")"
                     : "")
               << "; estimates written to " << options->output << ".\n";
+    print_recoveries(rows);
     if (!trace.has_true_mode()) {
       std::cout << "The trace has no true mode column; nothing to score.\n";
       return;

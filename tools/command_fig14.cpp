@@ -81,6 +81,7 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("-o,--output", *output, "JSON file for the table and per-trial values")
       ->required();
   command->callback([=] {
+    check_writable(*output);
     const TaskConfig tasks = TaskConfig::load(*task_path);
     const PlantChoice choice = make_plant(*plant_name, *plant_config);
     if (options->estimator == "all") {

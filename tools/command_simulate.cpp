@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/task.hpp"
 #include "properties/online_trial.hpp"
 #include "tools/commands.hpp"
@@ -92,6 +93,7 @@ void add_simulate_command(CLI::App& app) {
       ->check(CLI::IsMember({"scripted", "estimate-driven"}));
   command->add_option("-o,--output", options->output, "Trace CSV to write")->required();
   command->callback([options] {
+    check_writable(options->output);
     Task task = TaskConfig::load(options->task).task(options->scenario);
     if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);

@@ -26,8 +26,7 @@ TEST(ConfigMap, ReadsValidatedValues) {
 TEST(ConfigMap, ErrorsNameFileLineAndField) {
   ConfigMap map = ConfigMap::load_text("a: 1\nnested:\n  mass_kg: -2\n", "m.yaml");
   EXPECT_EQ(message_of([&] { map.map("nested").number("mass_kg", kPositive); }),
-            "m.yaml:3: field 'nested.mass_kg': value -2 outside the allowed range [2.22507e-308, "
-            "inf]");
+            "m.yaml:3: field 'nested.mass_kg': value -2 outside the allowed range (0, inf)");
   EXPECT_EQ(message_of([&] { map.number("b"); }), "m.yaml:1: field 'b': missing required field");
 }
 
@@ -51,6 +50,17 @@ TEST(ConfigMap, MalformedYamlNamesTheLine) {
             "bad.yaml:2:");
   EXPECT_EQ(message_of([] { ConfigMap::load_text("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml: expected a YAML mapping at the top level");
+}
+
+// Found by fuzz_model: a list as a mapping key made keys() throw a yaml-cpp conversion error.
+TEST(ConfigMap, RejectsAListOrMappingAsKey) {
+  ConfigMap map = ConfigMap::load_text("a: 1\nrow: {x: 1, [0, 1]: 2}\n", "k.yaml");
+  EXPECT_EQ(message_of([&] { map.map("row").keys(); }),
+            "k.yaml:2: field 'row': expected a name as key, found a list or mapping");
+  ConfigMap root = ConfigMap::load_text("a: 1\n? [0, 1]\n: 2\n", "r.yaml");
+  root.number("a");
+  EXPECT_EQ(message_of([&] { root.reject_unknown_keys(); }),
+            "r.yaml:2: expected a name as key, found a list or mapping");
 }
 
 }  // namespace

@@ -112,5 +112,37 @@ TEST(Trace, FailedWriteLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("missing_dir/out.csv")));
 }
 
+TEST(Trace, ParsesTextAsReadTraceReadsTheFile) {
+  const testing::TempDir dir;
+  const std::string path = dir.file("trace.csv");
+  write_trace(awkward_trace(), path);
+  const Trace from_text = parse_trace(read_file(path), "trace.csv");
+  const Trace from_file = read_trace(path);
+  ASSERT_EQ(from_text.samples.size(), from_file.samples.size());
+  EXPECT_EQ(from_text.extra_values, from_file.extra_values);
+  EXPECT_EQ(from_text.samples.back().position_m, from_file.samples.back().position_m);
+  try {
+    parse_trace(kHeader + kRow0 + "0.1,x,0,0,0,0,0,0,0,0,0,0,0,,empty\n", "text.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "text.csv");
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+TEST(Trace, NamesADirectoryOrAMissingFileGivenAsTheTrace) {
+  const testing::TempDir dir;
+  auto message = [](const std::string& path) -> std::string {
+    try {
+      read_trace(path);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message(dir.file("")).find("is a directory"), std::string::npos);
+  EXPECT_NE(message(dir.file("missing.csv")).find("no such file"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace handover

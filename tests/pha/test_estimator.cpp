@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 
 #include "handover_window.hpp"
@@ -95,6 +97,50 @@ TEST(Estimator, StepsAllocateNoMemoryAfterConstruction) {
     counting_allocations = false;
     EXPECT_EQ(allocations_seen, 0) << name;
   }
+}
+
+bool all_finite(const EstimateRow& row) {
+  return row.mode_probabilities.allFinite() && row.state_mean.allFinite() &&
+         std::isfinite(row.captured_mass);
+}
+
+// An observation a million metres off: every hypothesis's likelihood underflows. The step must
+// say it recovered, every output stay finite, and the estimator track again afterwards.
+TEST(Estimator, EveryEstimatorRecoversWhenNoHypothesisExplainsTheObservation) {
+  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
+  const DiscreteModel discrete = discretise(model);
+  const EstimatorInputs clean = handover_window(model, "transfer", 0);
+  EstimatorInputs glitched = clean;
+  constexpr int kGlitch = 10;
+  glitched.observations.col(kGlitch).array() += 1e6;
+  for (const char* name : kEstimatorNames) {
+    const auto expected = estimate_trace(*make_estimator(name, discrete, {.k = 20}), clean);
+    const auto rows = estimate_trace(*make_estimator(name, discrete, {.k = 20}), glitched);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      ASSERT_TRUE(all_finite(rows[k])) << name << " at step " << k;
+      EXPECT_NEAR(rows[k].mode_probabilities.sum(), 1.0, 1e-12) << name << " at step " << k;
+    }
+    for (int k = 0; k < kGlitch; ++k) EXPECT_EQ(rows[k].recovered, Recovery::none) << name;
+    EXPECT_EQ(rows[kGlitch].recovered, Recovery::likelihood_underflow) << name;
+    // The step after re-anchors on the real observations; from then on the filter tracks.
+    EXPECT_EQ(rows[kGlitch + 1].recovered, Recovery::likelihood_underflow) << name;
+    for (size_t k = kGlitch + 2; k < rows.size(); ++k)
+      EXPECT_EQ(rows[k].recovered, Recovery::none) << name << " at step " << k;
+    EXPECT_EQ(rows.back().map_mode, expected.back().map_mode) << name;
+    EXPECT_LT((rows.back().state_mean - expected.back().state_mean).norm(), 0.05) << name;
+  }
+}
+
+TEST(Estimator, StepsRejectNonFiniteObservationsAndInputs) {
+  const DiscreteModel discrete = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175));
+  auto estimator = make_estimator("kbest", discrete);
+  const Eigen::VectorXd y = Eigen::VectorXd::Constant(6, 0.4);
+  Eigen::VectorXd bad = y;
+  bad[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(estimator->initialise(bad), std::invalid_argument);
+  estimator->initialise(y);
+  EXPECT_THROW(estimator->step(-1, y, bad), std::invalid_argument);
+  EXPECT_THROW(estimator->step(-1, bad, y), std::invalid_argument);
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ TEST(PhaModel, RejectsBadFilesNamingTheField) {
             "empty, WAM2, both");
   EXPECT_EQ(error_for("position_sigma_m: 0\\.006", "position_sigma_m: -0.006"),
             "model.yaml:23: field 'dynamics.observation_noise.position_sigma_m': value -0.006 "
-            "outside the allowed range [2.22507e-308, inf]");
+            "outside the allowed range (0, inf)");
 }
 
 const std::string kLinear = R"(
@@ -98,6 +98,14 @@ TEST(PhaModel, RejectsNonPositiveDefiniteCovariance) {
     EXPECT_NE(std::string(e.what()).find("observation_noise': covariance must be positive definite"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// Inputs the fuzzers (tests/fuzz) crashed on, each now an InputError naming file and line.
+TEST(PhaModel, FuzzCrashersAreRejectedAsInputErrors) {
+  for (const char* name : {"model_list_as_key.yaml"}) {
+    const std::string path = std::string(HANDOVER_TEST_DATA_DIR) + "/crashers/" + name;
+    EXPECT_THROW(PhaModel::read(ConfigMap::load_file(path)), InputError) << name;
   }
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "properties/formula.hpp"
@@ -122,6 +124,24 @@ TEST(Formula, RejectsDeepNestingInsteadOfOverflowing) {
   std::string negations;
   for (int i = 0; i < 100000; ++i) negations += "not ";
   EXPECT_NE(error_for(negations + "x < 1").find("nests deeper"), std::string::npos);
+}
+
+// Found by fuzz_formula: 100 nested negations parsed, but their fully parenthesised text nested
+// too deep to parse back, breaking to_string's round trip. The limit is now on the tree.
+TEST(Formula, EveryAcceptedFormulaPrintsToTextThatParsesBack) {
+  std::ifstream in(std::string(HANDOVER_TEST_DATA_DIR) + "/crashers/formula_deep_negation.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  const std::string printed = to_string(parse_formula(text.str()));
+  EXPECT_EQ(to_string(parse_formula(printed)), printed);
+  std::string chain = "x > 0";
+  // 198 conjunctions over comparisons: a tree 200 levels deep.
+  for (int i = 0; i < 198; ++i) chain += " and x > 0";
+  const std::string chain_printed = to_string(parse_formula(chain));
+  EXPECT_EQ(to_string(parse_formula(chain_printed)), chain_printed);
+  EXPECT_NE(error_for(chain + " and x > 0").find("nests deeper than 200 levels"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -4,3 +4,9 @@ handover_test(test_tools
   LIBRARIES handover::core)
 target_compile_definitions(test_tools PRIVATE HANDOVER_CLI="$<TARGET_FILE:handover>")
 add_dependencies(test_tools handover)
+
+# Bad user inputs through the real CLI: clear message, non-zero exit, no output file.
+add_test(NAME cli_bad_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_bad_inputs PROPERTIES LABELS unit)

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz with clang, ASan and UBSan into build-fuzz/ and runs
+# each for the given seconds (default 60) from its seed corpus; fails on the first crash, hang,
+# leak or sanitizer report. New inputs go to build-fuzz/corpus/<target>, crashers to
+# build-fuzz/crashes/<target>. Usage: scripts/fuzz.sh [seconds]
+set -euo pipefail
+seconds="${1:-60}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$root/build-fuzz"
+targets=(fuzz_trace fuzz_task fuzz_model fuzz_formula fuzz_property_suite fuzz_plant_config)
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER=clang++ -DHANDOVER_BUILD_FUZZERS=ON \
+  -DHANDOVER_BUILD_TESTS=OFF -DHANDOVER_BUILD_BENCHMARKS=OFF \
+  "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+  >/dev/null
+cmake --build "$build" --target fuzzers -j "${FUZZ_JOBS:-1}"
+
+status=0
+for target in "${targets[@]}"; do
+  corpus="$build/corpus/$target"
+  crashes="$build/crashes/$target"
+  mkdir -p "$corpus" "$crashes"
+  echo "== $target: ${seconds} s"
+  # Seeds are read from the source tree; only new inputs are written, to the build corpus.
+  if ! "$build/bin/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" \
+      "$root/tests/fuzz/corpus/$target" 2>"$build/$target.log"; then
+    echo "!! $target failed; see $build/$target.log and $crashes/" >&2
+    tail -n 40 "$build/$target.log" >&2
+    status=1
+  fi
+  grep -m1 '^stat::number_of_executed_units' "$build/$target.log" || true
+done
+exit "$status"
