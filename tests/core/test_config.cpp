@@ -2,17 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "support/input_error.hpp"
+
 namespace handover {
 namespace {
 
-std::string message_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::input_error_message;
 
 TEST(ConfigMap, ReadsValidatedValues) {
   ConfigMap map = ConfigMap::load_text("mass_kg: 2.5\nname: x\ngains: [1, 2, 3]\n", "t.yaml");
@@ -25,41 +20,41 @@ TEST(ConfigMap, ReadsValidatedValues) {
 
 TEST(ConfigMap, ErrorsNameFileLineAndField) {
   ConfigMap map = ConfigMap::load_text("a: 1\nnested:\n  mass_kg: -2\n", "m.yaml");
-  EXPECT_EQ(message_of([&] { map.map("nested").number("mass_kg", kPositive); }),
+  EXPECT_EQ(input_error_message([&] { map.map("nested").number("mass_kg", kPositive); }),
             "m.yaml:3: field 'nested.mass_kg': value -2 outside the allowed range (0, inf)");
-  EXPECT_EQ(message_of([&] { map.number("b"); }), "m.yaml:1: field 'b': missing required field");
+  EXPECT_EQ(input_error_message([&] { map.number("b"); }), "m.yaml:1: field 'b': missing required field");
 }
 
 TEST(ConfigMap, RejectsUnknownKeysWithTheirLine) {
   ConfigMap map = ConfigMap::load_text("a: 1\ntypo_key: 2\n", "u.yaml");
   map.number("a");
-  EXPECT_EQ(message_of([&] { map.reject_unknown_keys(); }),
+  EXPECT_EQ(input_error_message([&] { map.reject_unknown_keys(); }),
             "u.yaml:2: field 'typo_key': unknown key");
 }
 
 TEST(ConfigMap, RejectsNonNumbersAndNaN) {
   ConfigMap map = ConfigMap::load_text("a: abc\nb: .nan\nc: [1, 2]\n", "n.yaml");
-  EXPECT_EQ(message_of([&] { map.number("a"); }),
+  EXPECT_EQ(input_error_message([&] { map.number("a"); }),
             "n.yaml:1: field 'a': expected a number, found 'abc'");
-  EXPECT_EQ(message_of([&] { map.number("b"); }), "n.yaml:2: field 'b': expected a finite number");
-  EXPECT_EQ(message_of([&] { map.vector3("c"); }), "n.yaml:3: field 'c': expected a list of 3 numbers");
+  EXPECT_EQ(input_error_message([&] { map.number("b"); }), "n.yaml:2: field 'b': expected a finite number");
+  EXPECT_EQ(input_error_message([&] { map.vector3("c"); }), "n.yaml:3: field 'c': expected a list of 3 numbers");
 }
 
 TEST(ConfigMap, MalformedYamlNamesTheLine) {
-  EXPECT_EQ(message_of([] { ConfigMap::load_text("a: [1, 2\nb: 3\n", "bad.yaml"); }).substr(0, 11),
+  EXPECT_EQ(input_error_message([] { ConfigMap::load_text("a: [1, 2\nb: 3\n", "bad.yaml"); }).substr(0, 11),
             "bad.yaml:2:");
-  EXPECT_EQ(message_of([] { ConfigMap::load_text("- 1\n- 2\n", "list.yaml"); }),
+  EXPECT_EQ(input_error_message([] { ConfigMap::load_text("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml: expected a YAML mapping at the top level");
 }
 
 // Found by fuzz_model: a list as a mapping key made keys() throw a yaml-cpp conversion error.
 TEST(ConfigMap, RejectsAListOrMappingAsKey) {
   ConfigMap map = ConfigMap::load_text("a: 1\nrow: {x: 1, [0, 1]: 2}\n", "k.yaml");
-  EXPECT_EQ(message_of([&] { map.map("row").keys(); }),
+  EXPECT_EQ(input_error_message([&] { map.map("row").keys(); }),
             "k.yaml:2: field 'row': expected a name as key, found a list or mapping");
   ConfigMap root = ConfigMap::load_text("a: 1\n? [0, 1]\n: 2\n", "r.yaml");
   root.number("a");
-  EXPECT_EQ(message_of([&] { root.reject_unknown_keys(); }),
+  EXPECT_EQ(input_error_message([&] { root.reject_unknown_keys(); }),
             "r.yaml:2: expected a name as key, found a list or mapping");
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/input_error.hpp"
+
 #include <filesystem>
 #include <string>
 
@@ -24,15 +26,7 @@ std::string suite_text(const std::string& properties) {
   return "name: test\ndescription: a suite for tests\nproperties:\n" + properties;
 }
 
-template <typename Action>
-std::string error_for(Action action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::input_error_message;
 
 std::string shipped_suite(const std::string& name) {
   return (std::filesystem::path(HANDOVER_TEST_DATA_DIR) / "../../../configs/suites" / name)
@@ -69,7 +63,7 @@ TEST(PropertySuite, LoadsNamesFormulasAndNeeds) {
 }
 
 TEST(PropertySuite, BadFormulaNamesFileLineAndPosition) {
-  const std::string message = error_for([] {
+  const std::string message = input_error_message([] {
     PropertySuite::load_text(suite_text("  - name: ok\n    formula: x > 0\n"
                                         "  - name: broken\n    formula: always[0,1] (x >)\n"),
                              "suite.yaml");
@@ -82,20 +76,20 @@ TEST(PropertySuite, BadFormulaNamesFileLineAndPosition) {
 }
 
 TEST(PropertySuite, RejectsUnknownKeysNeedsAndDuplicateNames) {
-  EXPECT_EQ(error_for([] {
+  EXPECT_EQ(input_error_message([] {
               PropertySuite::load_text(suite_text("  - name: a\n    formula: x > 0\n"
                                                   "    needz: [true_mode]\n"),
                                        "suite.yaml");
             }).rfind("suite.yaml:6:", 0),
             0u);
-  EXPECT_EQ(error_for([] {
+  EXPECT_EQ(input_error_message([] {
               PropertySuite::load_text(suite_text("  - name: a\n    formula: x > 0\n"
                                                   "    needs: [hardware]\n"),
                                        "suite.yaml");
             }),
             "suite.yaml:6: field 'properties[0].needs': unknown need 'hardware'; expected "
             "true_mode, estimates");
-  EXPECT_EQ(error_for([] {
+  EXPECT_EQ(input_error_message([] {
               PropertySuite::load_text(suite_text("  - name: a\n    formula: x > 0\n"
                                                   "  - name: a\n    formula: x > 1\n"),
                                        "suite.yaml");
@@ -106,7 +100,7 @@ TEST(PropertySuite, RejectsUnknownKeysNeedsAndDuplicateNames) {
 TEST(PropertySuite, UnknownSignalIsAnErrorListingTheKnownOnes) {
   const PropertySuite suite = PropertySuite::load_text(
       suite_text("  - name: speed\n    formula: always[0,1] speed > 0\n"), "suite.yaml");
-  const std::string message = error_for([&] { check_suite(suite, small_table()); });
+  const std::string message = input_error_message([&] { check_suite(suite, small_table()); });
   EXPECT_EQ(message.rfind("suite.yaml:5: field 'properties[0].formula': at position 13 of "
                           "'always[0,1] speed > 0': unknown signal 'speed'",
                           0),

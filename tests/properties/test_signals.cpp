@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "support/input_error.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -17,15 +19,7 @@ SignalTable small_table() {
   return table;
 }
 
-template <typename Action>
-std::string error_for(Action action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::input_error_message;
 
 TEST(SignalTable, LooksUpColumnsByName) {
   const SignalTable table = small_table();
@@ -44,20 +38,20 @@ TEST(SignalTable, LooksUpColumnsByName) {
 
 TEST(SignalTable, UnknownNamesListTheKnownOnes) {
   const SignalTable table = small_table();
-  EXPECT_EQ(error_for([&] { table.numeric("z"); }),
+  EXPECT_EQ(input_error_message([&] { table.numeric("z"); }),
             "signal table: field 'z': unknown numeric signal; known signals: x, mode (mode), y");
-  EXPECT_EQ(error_for([&] { table.mode("x"); }),
+  EXPECT_EQ(input_error_message([&] { table.mode("x"); }),
             "signal table: field 'x': unknown mode signal; known signals: x, mode (mode), y");
 }
 
 TEST(SignalTable, RejectsBadTimes) {
-  EXPECT_EQ(error_for([] { SignalTable({}); }),
+  EXPECT_EQ(input_error_message([] { SignalTable({}); }),
             "signal table: field 'time': needs at least one sample");
-  EXPECT_EQ(error_for([] {
+  EXPECT_EQ(input_error_message([] {
               SignalTable({0.0, 1.0, 1.0});
             }),
             "signal table: field 'time': times must increase strictly; 1 at sample 2 follows 1");
-  EXPECT_EQ(error_for([] {
+  EXPECT_EQ(input_error_message([] {
               SignalTable({0.0, NAN});
             }),
             "signal table: field 'time': sample 1 is not finite");
@@ -66,34 +60,34 @@ TEST(SignalTable, RejectsBadTimes) {
 TEST(SignalTable, RejectsBadColumns) {
   SignalTable table({0.0, 1.0});
   table.add_numeric("x", {1.0, 2.0});
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_numeric("x", {1.0, 2.0});
             }),
             "signal table: field 'x': duplicate signal name");
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_mode("x", {"a"}, {0, 0});
             }),
             "signal table: field 'x': duplicate signal name");
-  EXPECT_EQ(error_for([&] { table.add_numeric("y", {1.0}); }),
+  EXPECT_EQ(input_error_message([&] { table.add_numeric("y", {1.0}); }),
             "signal table: field 'y': has 1 samples but there are 2 times");
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_numeric("y", {1.0, INFINITY});
             }),
             "signal table: field 'y': sample 1 is not finite");
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_numeric("force N", {1.0, 2.0});
             }),
             "signal table: field 'force N': signal names must be identifiers "
             "([A-Za-z_][A-Za-z0-9_]*) so formulas can name them");
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_mode("m", {"a", "b"}, {0, 2});
             }),
             "signal table: field 'm': sample 1 has category index 2; expected -1 (unknown) to 1");
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_mode("m", {"a", "a"}, {0, 1});
             }),
             "signal table: field 'm': duplicate category 'a'");
-  EXPECT_EQ(error_for([&] {
+  EXPECT_EQ(input_error_message([&] {
               table.add_mode("m", {""}, {0, 0});
             }),
             "signal table: field 'm': empty category name");
