@@ -14,5 +14,7 @@ handover_fuzzer(fuzz_model handover::pha)
 handover_fuzzer(fuzz_formula handover::properties)
 handover_fuzzer(fuzz_property_suite handover::properties)
 handover_fuzzer(fuzz_plant_config handover::plants)
+handover_fuzzer(fuzz_import_mapping handover::plants)
 add_custom_target(fuzzers DEPENDS fuzz_trace fuzz_task fuzz_model fuzz_formula
-                                  fuzz_property_suite fuzz_plant_config)
+                                  fuzz_property_suite fuzz_plant_config
+                                  fuzz_import_mapping)
