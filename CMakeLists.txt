@@ -10,6 +10,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(HANDOVER_BUILD_TESTS "Build the unit and property tests" ON)
 option(HANDOVER_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(HANDOVER_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(HANDOVER_WITH_LIBBARRETT
+  "Build the real WAM driver and handover-wam against Barrett's libbarrett (GPL-3.0)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -1,5 +1,6 @@
 #include "properties/online_trial.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,28 +8,60 @@ namespace handover {
 namespace {
 
 constexpr const char* kPhaseColumn = "executive_phase";
+constexpr const char* kRecordedPrefix = "recorded_";
 
-// Appends the estimator's per-step output as extra columns: map_mode_index, p_<mode>...,
-// est_<state>..., captured_mass, then the executive's phase.
+// Appends the estimator's per-step output as extra columns, named by online_trial_columns().
 void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector<EstimateRow>& rows,
                           const std::vector<double>& phases) {
-  auto column = [&](auto value_of) {
+  const std::vector<std::string> names = online_trial_columns(model);
+  auto name = names.begin();
+  auto add = [&](auto value_of) {
     std::vector<double> values;
     for (const EstimateRow& row : rows) values.push_back(value_of(row));
-    return values;
+    trace.add_extra_column(*name++, values);
   };
-  trace.add_extra_column("map_mode_index", column([](const EstimateRow& r) { return double(r.map_mode); }));
-  for (int m = 0; m < model.mode_count(); ++m)
-    trace.add_extra_column("p_" + model.modes[m],
-                           column([m](const EstimateRow& r) { return r.mode_probabilities[m]; }));
-  for (int i = 0; i < model.state_size(); ++i)
-    trace.add_extra_column("est_" + model.state_names[i],
-                           column([i](const EstimateRow& r) { return r.state_mean[i]; }));
-  trace.add_extra_column("captured_mass", column([](const EstimateRow& r) { return r.captured_mass; }));
-  trace.add_extra_column(kPhaseColumn, phases);
+  add([](const EstimateRow& r) { return double(r.map_mode); });
+  for (int m = 0; m < model.mode_count(); ++m) add([m](const EstimateRow& r) { return r.mode_probabilities[m]; });
+  for (int i = 0; i < model.state_size(); ++i) add([i](const EstimateRow& r) { return r.state_mean[i]; });
+  add([](const EstimateRow& r) { return r.captured_mass; });
+  trace.add_extra_column(*name, phases);
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 }  // namespace
+
+PlantColumns plant_columns_for_trial(const std::vector<std::string>& plant_columns,
+                                     const std::vector<std::string>& trial_columns) {
+  PlantColumns out;
+  for (size_t c = 0; c < plant_columns.size(); ++c) {
+    const std::string& name = plant_columns[c];
+    if (contains(trial_columns, name)) {
+      out.names.push_back(kRecordedPrefix + name);
+      out.kept.push_back(c);
+      out.renamed.push_back(name);
+    } else if (name.starts_with(kRecordedPrefix) &&
+               contains(trial_columns, name.substr(std::string_view(kRecordedPrefix).size())) &&
+               contains(plant_columns, name.substr(std::string_view(kRecordedPrefix).size()))) {
+      out.dropped.push_back(name);  // superseded by the newer estimate renamed into its place
+    } else {
+      out.names.push_back(name);
+      out.kept.push_back(c);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> online_trial_columns(const PhaModel& model) {
+  std::vector<std::string> names = {"map_mode_index"};
+  for (const std::string& mode : model.modes) names.push_back("p_" + mode);
+  for (const std::string& state : model.state_names) names.push_back("est_" + state);
+  names.push_back("captured_mass");
+  names.push_back(kPhaseColumn);
+  return names;
+}
 
 std::string_view to_string(TaskOutcome outcome) {
   switch (outcome) {
@@ -56,7 +89,10 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
 
   OnlineTrial trial;
   Trace& trace = trial.trace;
-  trace.extra_columns = plant.extra_columns();
+  const PlantColumns columns = plant_columns_for_trial(plant.extra_columns(), online_trial_columns(model));
+  trace.extra_columns = columns.names;
+  trial.renamed_plant_columns = columns.renamed;
+  trial.dropped_plant_columns = columns.dropped;
   std::vector<double> phases;
   const SensorFaults& faults = options.sensor_faults;
   auto record = [&](PlantSample&& sample) {
@@ -70,7 +106,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     if (faults.glitch_magnitude_m != 0.0 && std::abs(t - faults.glitch_time_s) < 0.5 * period)
       s.position_m.z() -= faults.glitch_magnitude_m;
     trace.samples.push_back(s);
-    trace.extra_values.insert(trace.extra_values.end(), sample.extras.begin(), sample.extras.end());
+    for (size_t c : columns.kept) trace.extra_values.push_back(sample.extras[c]);
   };
   auto after_estimate = [&](double time_s) {
     const EstimateStep& e = estimator->estimate();

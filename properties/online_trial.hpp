@@ -37,11 +37,33 @@ struct OnlineTrialOptions {
 
 struct OnlineTrial {
   Trace trace;  // the plant's trace plus estimator and executive columns
+  // Plant columns named like the trial's own (a replayed trace written by an earlier trial),
+  // kept as recorded_<name>; and earlier recorded_<name> columns those displaced.
+  std::vector<std::string> renamed_plant_columns;
+  std::vector<std::string> dropped_plant_columns;
   std::vector<EstimateRow> estimates;
   // None when the plant knows no true mode (a replayed hardware recording).
   std::optional<TaskOutcome> outcome;
   std::optional<double> decided_at_s;
 };
+
+// The columns a trial appends to the plant's: map_mode_index, p_<mode>..., est_<state>...,
+// captured_mass, executive_phase.
+std::vector<std::string> online_trial_columns(const PhaModel& model);
+
+// Which of a plant's extra columns a trial records, and under what names. A plant column named
+// like a trial column (replaying a trace an earlier trial wrote: its estimate) is kept as
+// recorded_<name>, so the recording's estimate sits beside the new one. A recorded_<name> the
+// plant also carries (a replay of a replay) is dropped: the newer recorded estimate, renamed,
+// takes its name.
+struct PlantColumns {
+  std::vector<std::string> names;  // the trace's plant columns, in order
+  std::vector<size_t> kept;        // index into the plant's columns of each name
+  std::vector<std::string> renamed;
+  std::vector<std::string> dropped;
+};
+PlantColumns plant_columns_for_trial(const std::vector<std::string>& plant_columns,
+                                     const std::vector<std::string>& trial_columns);
 
 // The plant's sample period must equal the model's step. `task` is the scripted task; the
 // trial's executive plans on a copy of it.

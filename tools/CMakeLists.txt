@@ -10,6 +10,7 @@ add_executable(handover
   command_plot.cpp
   command_simulate.cpp
   config_paths.cpp
+  plot_script.cpp
   run_process.cpp
 )
 target_link_libraries(handover PRIVATE handover::properties handover::plants handover::pha

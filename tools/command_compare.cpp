@@ -1,14 +1,20 @@
 // handover compare: a second recording of a task (hardware) against a first (simulation):
 // lag, per-signal and per-mode-segment differences, and the PHA model's one-step prediction
 // consistency (NIS) on the second.
+#include <stdlib.h>
+
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/trace_alignment.hpp"
 #include "core/trace_comparison.hpp"
 #include "pha/innovation_consistency.hpp"
 #include "tools/commands.hpp"
 #include "tools/config_paths.hpp"
+#include "tools/plot_script.hpp"
 
 namespace handover::cli {
 namespace {
@@ -17,6 +23,7 @@ struct CompareOptions {
   std::string first;
   std::string second;
   std::string output;
+  std::string plot;
   std::string model = shipped_config("pha_model.yaml");
   std::optional<double> mass_kg;
   ComparisonOptions comparison;
@@ -49,6 +56,49 @@ nlohmann::json to_json(const TraceComparison& c, const InnovationConsistency& ni
                            {"consistent", nis.consistent}}}};
 }
 
+// A fresh directory under $TMPDIR for the plot's inputs, removed with everything in it.
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "handover-compare-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a directory in " + pattern);
+    path_ = pattern;
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string number_text(double value) {
+  std::ostringstream text;
+  text.precision(6);
+  text << value;
+  return text.str();
+}
+
+// The first trace's rows inside the overlap and the second aligned onto them, as two traces
+// on the same times, drawn by plot_compare.py.
+void plot_comparison(const Trace& first, const Trace& second, const TraceComparison& comparison,
+                     const CompareOptions& options) {
+  const AlignedTraces aligned = align(first, second, comparison.lag_s);
+  Trace overlap;
+  for (size_t row : aligned.first_rows) overlap.samples.push_back(first.samples[row]);
+  const ScratchDirectory scratch;
+  write_trace(overlap, scratch.file("first.csv"));
+  write_trace(aligned.second, scratch.file("second.csv"));
+  run_plot_script({"plot_compare.py",
+                   {scratch.file("first.csv"), scratch.file("second.csv")},
+                   {"--first-name", options.first, "--second-name", options.second, "--lag",
+                    number_text(comparison.lag_s), "--lag-signal", comparison.lag_signal,
+                    "--correlation", number_text(comparison.lag_correlation)},
+                   options.plot, "", false});
+}
+
 }  // namespace
 
 void add_compare_command(CLI::App& app) {
@@ -58,6 +108,8 @@ void add_compare_command(CLI::App& app) {
   command->add_option("first", options->first, "Reference trace CSV (simulation)")->required();
   command->add_option("second", options->second, "Trace CSV to compare (hardware, imported)")->required();
   command->add_option("-o,--output", options->output, "Report JSON to write");
+  command->add_option("--plot", options->plot,
+                      "PNG to draw: both traces per axis, their difference, mode segments, the lag");
   command->add_option("--model", options->model, "PHA model YAML for the consistency check")
       ->capture_default_str();
   command->add_option("--mass", options->mass_kg, "Object mass in kg (overrides the model's)")
@@ -75,6 +127,8 @@ void add_compare_command(CLI::App& app) {
       ->check(CLI::Range(0.5, 0.9999))
       ->capture_default_str();
   command->callback([options] {
+    if (!options->output.empty()) check_writable(options->output);
+    if (!options->plot.empty()) check_plot_output(options->plot);
     const Trace first = read_trace(options->first);
     const Trace second = read_trace(options->second);
     const TraceComparison comparison = compare_traces(first, second, options->comparison);
@@ -100,6 +154,7 @@ void add_compare_command(CLI::App& app) {
       file.commit();
       std::cout << "Report written to " << options->output << ".\n";
     }
+    if (!options->plot.empty()) plot_comparison(first, second, comparison, *options);
   });
 }
 

@@ -1,15 +1,11 @@
 // handover plot: pictures of a run (the paper's Figs. 4-7), of Fig. 14 and of a campaign. The
 // drawing is done by the matplotlib scripts in tools/plot/; this command checks the inputs,
 // picks the script and relays its verdict.
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <stdexcept>
 
 #include "tools/commands.hpp"
-#include "tools/run_process.hpp"
+#include "tools/plot_script.hpp"
 
 namespace handover::cli {
 namespace {
@@ -27,12 +23,6 @@ struct PlotJob {
   std::string script;               // file name in the plot script directory
   std::vector<std::string> inputs;  // the script's positional arguments
 };
-
-// $NAME if set (a test or a user pointing elsewhere), else the path baked in at configure time.
-std::string configured_path(const char* name, const char* built_in) {
-  const char* value = std::getenv(name);
-  return value && *value ? value : built_in;
-}
 
 std::string extension(const std::string& path) { return fs::path(path).extension().string(); }
 
@@ -75,45 +65,9 @@ PlotJob plan_job(const std::vector<std::string>& inputs) {
                            "'campaign DIR'");
 }
 
-void check_output(const std::string& output) {
-  if (extension(output) != ".png")
-    throw std::runtime_error("output '" + output + "' must end in .png");
-  const fs::path parent = fs::path(output).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent))
-    throw std::runtime_error("output directory '" + parent.string() + "' does not exist");
-}
-
 void plot(const PlotOptions& options) {
   const PlotJob job = plan_job(options.inputs);
-  check_output(options.output);
-  const std::string python = configured_path("HANDOVER_PYTHON", HANDOVER_PYTHON);
-  if (::access(python.c_str(), X_OK) != 0)
-    throw std::runtime_error("python3 not found at '" + python +
-                             "'; plotting needs python3 with matplotlib (Debian: apt-get install "
-                             "python3-matplotlib) or HANDOVER_PYTHON set to such an interpreter");
-  const fs::path script =
-      fs::path(configured_path("HANDOVER_PLOT_DIR", HANDOVER_PLOT_DIR)) / job.script;
-  if (!fs::is_regular_file(script))
-    throw std::runtime_error("plot script '" + script.string() + "' not found");
-
-  // -B: no __pycache__ written into the source tree.
-  std::vector<std::string> argv = {python, "-B", script.string(), "--output", options.output};
-  if (!options.title.empty()) argv.insert(argv.end(), {"--title", options.title});
-  if (options.svg) argv.push_back("--svg");
-  argv.push_back("--");  // so an input named like an option stays an input
-  argv.insert(argv.end(), job.inputs.begin(), job.inputs.end());
-
-  const ProcessResult result = run_process(argv);
-  std::string message = result.error_output;
-  while (!message.empty() && message.back() == '\n') message.pop_back();
-  if (result.exit_code != 0)
-    throw std::runtime_error(message.empty() ? job.script + " failed with exit code " +
-                                                   std::to_string(result.exit_code)
-                                             : message);
-  if (!message.empty()) std::cerr << message << '\n';  // warnings of a successful run
-  std::cout << "Plot written to " << options.output;
-  if (options.svg) std::cout << " and " << fs::path(options.output).replace_extension(".svg").string();
-  std::cout << ".\n";
+  run_plot_script({job.script, job.inputs, {}, options.output, options.title, options.svg});
 }
 
 }  // namespace

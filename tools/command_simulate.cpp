@@ -60,8 +60,16 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
        << worst_error * 100.0 << " cm (at " << worst_time
        << " s). The " << to_string(task.executive.policy) << " task executive "
        << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s) : std::string("never decided"))
-       << "; task outcome: " << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ". Trace (with the online estimate) written to "
-       << o.output << ".";
+       << "; task outcome: " << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ".";
+  if (!trial.renamed_plant_columns.empty())
+    text << " The replayed trace's own estimate (" << trial.renamed_plant_columns.size()
+         << " columns) is kept as recorded_<name>"
+         << (trial.dropped_plant_columns.empty()
+                 ? std::string()
+                 : "; its older recorded_* columns (" + std::to_string(trial.dropped_plant_columns.size()) +
+                       ") are dropped")
+         << ".";
+  text << " Trace (with the online estimate) written to " << o.output << ".";
   return text.str();
 }
 

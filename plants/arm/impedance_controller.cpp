@@ -60,4 +60,16 @@ JointTorques impedance_torques(const ArmModel& controller_model,
   return torques.cwiseMax(-limits).cwiseMin(limits);
 }
 
+CompoundSetPoint compound_set_point(const Trajectory& set_points, double time_s) {
+  const SetPoint s = set_points.sample(time_s);
+  return {s.position_m, s.q3_rad, s.velocity_m_per_s, s.q3_rate_rad_per_s};
+}
+
+JointTorques control_tick(const ArmModel& controller_model, const Trajectory& set_points,
+                          const ImpedanceGains& gains, const JointVector& joint_angles_rad,
+                          const JointVector& joint_rates_rad_per_s, double time_s) {
+  return impedance_torques(controller_model, joint_angles_rad, joint_rates_rad_per_s,
+                           compound_set_point(set_points, time_s), gains);
+}
+
 }  // namespace handover

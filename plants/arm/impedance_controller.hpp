@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/config.hpp"
+#include "core/trajectory.hpp"
 #include "plants/arm/arm_model.hpp"
 
 namespace handover {
@@ -48,5 +49,14 @@ JointTorques impedance_torques(const ArmModel& controller_model,
                                const JointVector& joint_angles_rad,
                                const JointVector& joint_rates_rad_per_s,
                                const CompoundSetPoint& set_point, const ImpedanceGains& gains);
+
+// a_d and ȧ_d of an arm's set-point trajectory at `time_s`.
+CompoundSetPoint compound_set_point(const Trajectory& set_points, double time_s);
+
+// One tick of an arm's controller at `time_s` from its encoder readings: the torques for the
+// set point then. The simulated arm and the real WAM driver both call this.
+JointTorques control_tick(const ArmModel& controller_model, const Trajectory& set_points,
+                          const ImpedanceGains& gains, const JointVector& joint_angles_rad,
+                          const JointVector& joint_rates_rad_per_s, double time_s);
 
 }  // namespace handover

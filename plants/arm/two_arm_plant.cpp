@@ -6,6 +6,7 @@
 #include "core/random.hpp"
 #include "plants/arm/reachability.hpp"
 #include "plants/arm/two_arm_dynamics.hpp"
+#include "plants/wam_driver/wam_recording.hpp"
 
 namespace handover {
 namespace {
@@ -21,11 +22,6 @@ struct PendingOutcome {
 };
 
 const Trajectory& set_points(const Task& task, int arm) { return arm == 0 ? task.wam1 : task.wam2; }
-
-CompoundSetPoint compound_set_point(const Task& task, int arm, double time_s) {
-  const SetPoint s = set_points(task, arm).sample(time_s);
-  return {s.position_m, s.q3_rad, s.velocity_m_per_s, s.q3_rate_rad_per_s};
-}
 
 struct TwoArmState final : PlantState {
   TwoArmState(const TwoArmPlantConfig& config, const TrialConditions& conditions)
@@ -69,8 +65,8 @@ JointVector measured_rates(const TwoArmState& s, int arm) {
 void control_tick(TwoArmState& s, const TwoArmPlantConfig& config, const Task& task, double t) {
   for (int arm = 0; arm < 2; ++arm)
     s.dynamics.torques_N_m[arm] =
-        impedance_torques(s.controller_models[arm], measured_angles(s, arm), measured_rates(s, arm),
-                          compound_set_point(task, arm, t), config.controller.gains);
+        control_tick(s.controller_models[arm], set_points(task, arm), config.controller.gains,
+                     measured_angles(s, arm), measured_rates(s, arm), t);
 }
 
 Eigen::Vector3d initial_object_position(const Task& task, const TwoArmDynamics& dynamics,
@@ -90,8 +86,9 @@ Eigen::Vector3d initial_object_position(const Task& task, const TwoArmDynamics& 
 TwoArmPlant::TwoArmPlant(TwoArmPlantConfig config) : config_(std::move(config)) {}
 
 std::vector<std::string> TwoArmPlant::extra_columns() const {
-  return {"q2_1",   "q2_2",   "q2_3",   "q2_4",   "tau2_1", "tau2_2",           "tau2_3",
-          "tau2_4", "tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"};
+  std::vector<std::string> columns = wam2_reading_columns();
+  columns.insert(columns.end(), {"tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"});
+  return columns;
 }
 
 std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
@@ -109,7 +106,7 @@ std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
   // errors then settle in the first second).
   Eigen::VectorXd initial = Eigen::VectorXd::Zero(kSize);
   for (int arm = 0; arm < 2; ++arm) {
-    const CompoundSetPoint start = compound_set_point(task, arm, 0.0);
+    const CompoundSetPoint start = compound_set_point(set_points(task, arm), 0.0);
     initial.segment<kArmJointCount>(kArmOffset[arm]) = initial_joint_angles(
         s.dynamics.arm(arm), start.position_m, start.q3_rad, ReachabilityOptions{}.seed_rad);
   }
@@ -204,29 +201,17 @@ TwoArmSnapshot TwoArmPlant::snapshot(const PlantState& plant_state) const {
 
 PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) const {
   auto& s = static_cast<TwoArmState&>(plant_state);
-  const double t = s.integrator.time_s();
   const TwoArmSnapshot truth = snapshot(s);
-  // WAM2's endpoint as its encoders see it, through the forward kinematics.
-  const JointVector angles = measured_angles(s, 1);
-  const ArmModel& wam2 = s.dynamics.arm(1);
-  const Eigen::Vector3d position = wam2.tool_position_m(angles);
-  const Eigen::Vector3d velocity = wam2.position_jacobian(angles) * measured_rates(s, 1);
-  PlantSample out;
+  // WAM2's endpoint as its encoders see it, through the forward kinematics: the real driver's
+  // sample of the same reading, plus the sensor noise.
+  PlantSample out = wam2_sample(s.dynamics.arm(1), task,
+                                {s.time_s, measured_angles(s, 1), measured_rates(s, 1), truth.torques_N_m[1]});
   TraceSample& sample = out.sample;
-  sample.time_s = s.time_s;
+  for (int i = 0; i < 3; ++i) sample.position_m[i] += s.noise.normal(0.0, config_.noise.position_sigma_m);
   for (int i = 0; i < 3; ++i)
-    sample.position_m[i] = position[i] + s.noise.normal(0.0, config_.noise.position_sigma_m);
-  for (int i = 0; i < 3; ++i)
-    sample.velocity_m_per_s[i] =
-        velocity[i] + s.noise.normal(0.0, config_.noise.velocity_sigma_m_per_s);
-  sample.setpoint1_m = task.wam1.sample(t).position_m;
-  sample.setpoint2_m = task.wam2.sample(t).position_m;
-  sample.command = task.command_at(s.time_s);
+    sample.velocity_m_per_s[i] += s.noise.normal(0.0, config_.noise.velocity_sigma_m_per_s);
   sample.mode = s.mode;
-  out.extras.reserve(extra_columns().size());
-  for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(angles(j));
-  for (int arm : {1, 0})
-    for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(truth.torques_N_m[arm](j));
+  for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(truth.torques_N_m[0](j));
   out.extras.push_back(truth.internal_force_N);
   out.extras.push_back(truth.object_position_m.z());
   return out;

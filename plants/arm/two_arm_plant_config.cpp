@@ -3,22 +3,19 @@
 #include <filesystem>
 
 namespace handover {
-namespace {
 
-std::string beside(const ConfigMap& map, const std::string& key) {
-  const std::filesystem::path name = map.text(key);
+std::string file_beside(const ConfigMap& config, const std::string& key) {
+  const std::filesystem::path name = config.text(key);
   if (name.is_absolute()) return name.string();
-  return (std::filesystem::path(map.file()).parent_path() / name).string();
+  return (std::filesystem::path(config.file()).parent_path() / name).string();
 }
 
-Wam4Parameters read_arm(const ConfigMap& arm) {
-  Wam4Parameters parameters = load_wam4_parameters(beside(arm, "file"));
+Wam4Parameters read_arm_entry(const ConfigMap& arm) {
+  Wam4Parameters parameters = load_wam4_parameters(file_beside(arm, "file"));
   if (arm.has("base")) parameters.base_in_world = read_base_pose(arm.map("base"));
   arm.reject_unknown_keys();
   return parameters;
 }
-
-}  // namespace
 
 TwoArmPlantConfig TwoArmPlantConfig::load(const std::string& path) {
   return read(ConfigMap::load_file(path));
@@ -27,10 +24,10 @@ TwoArmPlantConfig TwoArmPlantConfig::load(const std::string& path) {
 TwoArmPlantConfig TwoArmPlantConfig::read(const ConfigMap& root) {
   TwoArmPlantConfig config;
   const ConfigMap arms = root.map("arms");
-  config.wam1 = read_arm(arms.map("wam1"));
-  config.wam2 = read_arm(arms.map("wam2"));
+  config.wam1 = read_arm_entry(arms.map("wam1"));
+  config.wam2 = read_arm_entry(arms.map("wam2"));
   arms.reject_unknown_keys();
-  config.controller = load_impedance_controller_config(beside(root, "controller_file"));
+  config.controller = load_impedance_controller_config(file_beside(root, "controller_file"));
   config.control_period_s = root.number("control_period_s", {1e-5, 0.1});
   const ConfigMap grasp = root.map("grasp");
   config.grasp.stiffness_N_per_m = grasp.number("stiffness_N_per_m", kPositive);

@@ -12,6 +12,13 @@
 
 namespace handover {
 
+// The file a text value at `key` names: as given when absolute, else relative to the config's.
+std::string file_beside(const ConfigMap& config, const std::string& key);
+
+// An arm entry {file: arm.yaml, base: {position_m, yaw_deg}}: the arm file (relative to the
+// config) with an optional base pose that overrides the file's.
+Wam4Parameters read_arm_entry(const ConfigMap& arm);
+
 // A closed hand holds the object's point mass at its tool point by a spring-damper (rest
 // length zero): stiff enough that the object sits in the palm, soft enough that CVODE's steps
 // are not set by it.

@@ -3,3 +3,6 @@ handover_test(test_plants
     replay/test_trace_plant.cpp replay/test_trace_import.cpp
   LIBRARIES handover::plants)
 add_subdirectory(arm)
+handover_test(test_plants_wam_driver
+  SOURCES wam_driver/test_wam_recording.cpp wam_driver/test_wam_driver_config.cpp
+  LIBRARIES handover::plants)

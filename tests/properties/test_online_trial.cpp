@@ -4,6 +4,7 @@
 
 #include "pha/kbest.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/replay/trace_plant.hpp"
 
 namespace handover {
 namespace {
@@ -74,6 +75,49 @@ TEST_F(OnlineTrialTest, RejectsAPlantThatSamplesAtAnotherRate) {
   const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
   EXPECT_THROW(run_online_trial(plant, 0.05, tasks.task("transfer"), model, {}, {}),
                std::invalid_argument);
+}
+
+TEST(PlantColumnsForTrial, RenamesTheTrialsColumnsAndDropsTheSupersededRecordings) {
+  const PlantColumns columns = plant_columns_for_trial(
+      {"torque", "recorded_p_empty", "map_mode_index", "p_empty", "recorded_est_x"},
+      {"map_mode_index", "p_empty", "est_x"});
+  EXPECT_EQ(columns.names, (std::vector<std::string>{"torque", "recorded_map_mode_index",
+                                                     "recorded_p_empty", "recorded_est_x"}));
+  EXPECT_EQ(columns.kept, (std::vector<size_t>{0, 2, 3, 4}));
+  EXPECT_EQ(columns.renamed, (std::vector<std::string>{"map_mode_index", "p_empty"}));
+  // recorded_est_x stays: there is no newer est_x to take its name.
+  EXPECT_EQ(columns.dropped, std::vector<std::string>{"recorded_p_empty"});
+}
+
+// A trace written by a trial, replayed: the replay's estimate is the recording's (the estimator
+// sees the same numbers: traces round-trip exactly), and the recording's sits beside it.
+TEST_F(OnlineTrialTest, ReplayingATrialsTraceReproducesItsEstimate) {
+  const OnlineTrial original = run("transfer", ExecutiveOptions::Policy::estimate_driven, 2.05, 3);
+  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  const std::vector<std::string> trial_columns = online_trial_columns(model.model);
+  Task task = tasks.task("transfer");
+  task.executive.policy = ExecutiveOptions::Policy::estimate_driven;
+  OnlineTrial replayed = original;
+  for (int generation = 1; generation <= 2; ++generation) {
+    const TracePlant replay(replayed.trace, "recorded.csv");
+    replayed = run_online_trial(replay, 0.1, task, model, {2.05, 17, 3}, {});
+    EXPECT_EQ(replayed.renamed_plant_columns, trial_columns);
+    EXPECT_EQ(replayed.dropped_plant_columns.size(), generation == 1 ? 0u : trial_columns.size());
+    EXPECT_EQ(replayed.trace.extra_columns.size(), 2 * trial_columns.size()) << generation;
+    for (const std::string& name : trial_columns) {
+      const int now = replayed.trace.extra_column(name);
+      const int recorded = replayed.trace.extra_column("recorded_" + name);
+      const int original_column = original.trace.extra_column(name);
+      ASSERT_GE(now, 0);
+      ASSERT_GE(recorded, 0);
+      for (size_t row = 0; row < replayed.trace.samples.size(); ++row) {
+        EXPECT_EQ(replayed.trace.extra(row, now), original.trace.extra(row, original_column)) << name;
+        EXPECT_EQ(replayed.trace.extra(row, recorded), original.trace.extra(row, original_column))
+            << name;
+      }
+    }
+    EXPECT_EQ(replayed.outcome, original.outcome);
+  }
 }
 
 }  // namespace

@@ -10,3 +10,9 @@ add_test(NAME cli_bad_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.sh $<TARGET_FILE:handover>
     ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_inputs PROPERTIES LABELS unit)
+
+# simulate -> simulate --plant replay -> estimate -> check through the real CLI.
+add_test(NAME cli_replay_roundtrip
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_roundtrip.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_replay_roundtrip PROPERTIES LABELS unit)

@@ -61,6 +61,10 @@ class PlotCommand : public ::testing::Test {
     arguments.insert(arguments.begin(), {HANDOVER_CLI, "plot"});
     return run_process(arguments);
   }
+  ProcessResult compare(std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), {HANDOVER_CLI, "compare"});
+    return run_process(arguments);
+  }
   // The command failed with a message containing each of `parts`, and wrote no PNG.
   void expect_failure(const ProcessResult& result, const std::vector<std::string>& parts) {
     EXPECT_EQ(result.exit_code, 1);
@@ -182,6 +186,32 @@ TEST_F(PlotCommand, SaysWhenMatplotlibIsMissing) {
   ScopedEnvironment path("PYTHONPATH", directory_.file(""));
   expect_failure(plot({kData + "/trace.csv", "-o", output_}),
                  {"matplotlib is not available", "python3-matplotlib"});
+}
+
+TEST_F(PlotCommand, CompareDrawsBothTracesTheirDifferenceAndTheLag) {
+  const ProcessResult result =
+      compare({kData + "/trace.csv", kData + "/trace.csv", "--plot", output_});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{1400, 900}));
+}
+
+TEST_F(PlotCommand, CompareRejectsANonPngPlotBeforeComparing) {
+  const std::string report = directory_.file("report.json");
+  output_ = directory_.file("cmp.jpg");
+  expect_failure(compare({kData + "/trace.csv", kData + "/trace.csv", "-o", report, "--plot", output_}),
+                 {"cmp.jpg", ".png"});
+  EXPECT_FALSE(fs::exists(report));
+}
+
+TEST_F(PlotCommand, CompareSaysWhenMatplotlibIsMissingAndLeavesNoScratchFiles) {
+  fs::create_directory(directory_.file("matplotlib"));
+  directory_.write("matplotlib/__init__.py", "raise ImportError('No module named matplotlib')\n");
+  fs::create_directory(directory_.file("tmp"));
+  ScopedEnvironment path("PYTHONPATH", directory_.file(""));
+  ScopedEnvironment temporary("TMPDIR", directory_.file("tmp"));
+  expect_failure(compare({kData + "/trace.csv", kData + "/trace.csv", "--plot", output_}),
+                 {"matplotlib is not available"});
+  EXPECT_TRUE(fs::is_empty(directory_.file("tmp")));  // the aligned traces are removed
 }
 
 }  // namespace

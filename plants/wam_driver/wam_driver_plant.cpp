@@ -1,0 +1,134 @@
+#include "plants/wam_driver/wam_driver_plant.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "plants/arm/reachability.hpp"
+#include "plants/wam_driver/task_handoff.hpp"
+#include "plants/wam_driver/wam_recording.hpp"
+
+namespace handover {
+namespace {
+
+constexpr double kTimeTolerance_s = 1e-9;
+constexpr auto kPollPeriod = std::chrono::milliseconds(1);
+
+JointVector joint_vector(const BarrettArm::Joints& joints) {
+  return Eigen::Map<const JointVector>(joints.data());
+}
+
+// One tick in libbarrett's real-time thread: the simulated arm's controller on the readings,
+// for the newest plan the trial published, and the reading recorded.
+class TickController final : public BarrettArm::Controller {
+ public:
+  TickController(const ArmModel& model, const ImpedanceGains& gains, double period_s,
+                 TaskHandoff& task, WamRecorder& recorder)
+      : model_(model), gains_(gains), period_s_(period_s), task_(task), recorder_(recorder) {}
+
+  void tick(long index, const BarrettArm::Joints& angles, const BarrettArm::Joints& rates,
+            BarrettArm::Joints& torques) noexcept override {
+    const double t = static_cast<double>(index) * period_s_;
+    const JointVector q = joint_vector(angles), q_rate = joint_vector(rates);
+    const JointTorques tau = control_tick(model_, task_.current().wam2, gains_, q, q_rate, t);
+    Eigen::Map<JointVector>(torques.data()) = tau;
+    recorder_.push({t, q, q_rate, tau});
+  }
+
+ private:
+  const ArmModel& model_;
+  const ImpedanceGains& gains_;
+  const double period_s_;
+  TaskHandoff& task_;
+  WamRecorder& recorder_;
+};
+
+// One trial. Ending it, normally or by an error, hands the arm back to libbarrett's hold.
+struct WamTrial final : PlantState {
+  WamTrial(BarrettArm& barrett_arm, const Task& task, const WamDriverConfig& config,
+           const ArmModel& controller_model, std::atomic<bool>& in_trial)
+      : arm(barrett_arm),
+        handoff(task),
+        recorder(config.recorder_capacity(task.duration_s)),
+        controller(controller_model, config.controller.gains, config.control_period_s, handoff,
+                   recorder),
+        busy(in_trial) {}
+  ~WamTrial() override {
+    arm.hold();
+    busy = false;
+  }
+
+  BarrettArm& arm;
+  TaskHandoff handoff;
+  WamRecorder recorder;
+  TickController controller;
+  std::atomic<bool>& busy;
+};
+
+// Waits until the loop has recorded a reading at `time_s`; throws when it cannot.
+void wait_for_reading(const WamTrial& trial, double time_s, double timeout_s) {
+  const auto at = [&] { return " (waiting for " + std::to_string(time_s) + " s)"; };
+  size_t seen = trial.recorder.size();
+  auto last_progress = std::chrono::steady_clock::now();
+  while (seen == 0 || trial.recorder[seen - 1].time_s < time_s - kTimeTolerance_s) {
+    if (trial.recorder.overflowed()) throw std::runtime_error("wam plant: the recorder is full" + at());
+    if (!trial.arm.active())
+      throw std::runtime_error("wam plant: WAM2 left active mode (E-stop or Shift-idle)" + at());
+    std::this_thread::sleep_for(kPollPeriod);
+    const auto now = std::chrono::steady_clock::now();
+    if (trial.recorder.size() != seen) {
+      seen = trial.recorder.size();
+      last_progress = now;
+    } else if (std::chrono::duration<double>(now - last_progress).count() > timeout_s) {
+      throw std::runtime_error("wam plant: no reading from libbarrett's loop for " +
+                               std::to_string(timeout_s) + " s" + at());
+    }
+  }
+}
+
+}  // namespace
+
+WamDriverPlant::WamDriverPlant(WamDriverConfig config)
+    : config_(std::move(config)),
+      kinematics_(config_.wam2),
+      controller_model_(with_scaled_masses(config_.wam2, config_.controller.model_mass_scale)),
+      arm_(std::make_unique<BarrettArm>(config_.product_manager_config, config_.control_period_s,
+                                        config_.hand)) {}
+
+std::vector<std::string> WamDriverPlant::extra_columns() const { return wam2_reading_columns(); }
+
+std::unique_ptr<PlantState> WamDriverPlant::do_start(const Task& task,
+                                                     const TrialConditions&) const {
+  const SetPoint start = task.wam2.sample(0.0);
+  // Throws, before anything moves, when the start is out of reach.
+  const JointVector initial = initial_joint_angles(kinematics_, start.position_m, start.q3_rad,
+                                                   ReachabilityOptions{}.seed_rad);
+  if (in_trial_.exchange(true)) throw std::logic_error("wam plant: one trial at a time");
+  BarrettArm::Joints angles;
+  Eigen::Map<JointVector>(angles.data()) = initial;
+  arm_->move_to(angles, config_.approach_velocity_rad_per_s, config_.approach_acceleration_rad_per_s2);
+  auto trial = std::make_unique<WamTrial>(*arm_, task, config_, controller_model_, in_trial_);
+  arm_->start(trial->controller);
+  wait_for_reading(*trial, 0.0, config_.reading_timeout_s);
+  return trial;
+}
+
+void WamDriverPlant::do_advance(PlantState& state, const Task& task, double time_s) const {
+  auto& trial = static_cast<WamTrial&>(state);
+  trial.handoff.publish(task);  // the executive may have changed the plan
+  if (arm_->has_hand())
+    for (HandCommand command : wam2_hand_commands_due(task, state.time_s, time_s))
+      command == HandCommand::WAM2_CLOSE ? arm_->close_hand() : arm_->open_hand();
+  wait_for_reading(trial, time_s, config_.reading_timeout_s);
+}
+
+PlantSample WamDriverPlant::do_sample(PlantState& state, const Task& task) const {
+  const auto& trial = static_cast<const WamTrial&>(state);
+  const std::optional<WamReading> reading = trial.recorder.latest_at(state.time_s);
+  if (!reading) throw std::logic_error("wam plant: no reading at " + std::to_string(state.time_s) + " s");
+  PlantSample sample = wam2_sample(kinematics_, task, *reading);
+  sample.sample.time_s = state.time_s;  // the row's time; the reading's is within a tick of it
+  return sample;
+}
+
+}  // namespace handover
