@@ -1,6 +1,7 @@
 #include "plants/wam_driver/wam_driver_plant.hpp"
 
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 #include <thread>
 
@@ -54,7 +55,11 @@ struct WamTrial final : PlantState {
                    recorder),
         busy(in_trial) {}
   ~WamTrial() override {
-    arm.hold();
+    try {
+      arm.hold();
+    } catch (const std::exception& error) {  // a destructor must not throw; the E-stop remains
+      std::cerr << "wam plant: handing WAM2 back to libbarrett's hold failed: " << error.what() << '\n';
+    }
     busy = false;
   }
 
