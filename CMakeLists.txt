@@ -20,6 +20,21 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 
+# MPI spreads a campaign over processes and machines (mpirun -np N handover campaign ...; see
+# docs/mpi.md). Debian: libopenmpi-dev openmpi-bin. Only MPI's C API is used.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX QUIET)
+option(HANDOVER_WITH_MPI "Distribute campaigns over MPI ranks (ON when MPI is found)" ${MPI_CXX_FOUND})
+if(HANDOVER_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "HANDOVER_WITH_MPI is ON but no MPI for C++ was found (Debian: apt-get "
+                      "install libopenmpi-dev openmpi-bin); or configure with -DHANDOVER_WITH_MPI=OFF")
+elseif(HANDOVER_WITH_MPI)
+  message(STATUS "MPI campaigns: ON (MPI ${MPI_CXX_VERSION}, mpirun ${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "MPI campaigns: OFF, 'handover campaign' runs in one process (install "
+                 "libopenmpi-dev openmpi-bin and configure with -DHANDOVER_WITH_MPI=ON to distribute)")
+endif()
+
 # Shipped configs are found here unless the user points elsewhere.
 set(HANDOVER_CONFIG_DIR "${CMAKE_SOURCE_DIR}/configs")
 

@@ -85,6 +85,8 @@ CampaignConfig CampaignConfig::load(const std::string& path) {
     sequential.test.alpha = s.number_or("alpha", sequential.test.alpha, {1e-9, 0.5});
     sequential.test.beta = s.number_or("beta", sequential.test.beta, {1e-9, 0.5});
     sequential.max_trials = static_cast<uint64_t>(s.integer_or("max_trials", 100000, {1, 1e9}));
+    sequential.batch_size = static_cast<uint64_t>(
+        s.integer_or("batch_size", static_cast<int>(sequential.batch_size), {1, 1e6}));
     s.reject_unknown_keys();
     c.sequential = sequential;
   }

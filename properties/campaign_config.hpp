@@ -14,6 +14,8 @@
 //   parameters: {object_mass_kg: {uniform: [0.55, 2.05]}, plant.coulomb_friction_N: ...}
 //   suites: [../suites/estimator.yaml]
 //   trials: 400                       # or target_half_width: 0.05, or sequential: {...}
+//   # sequential: {property: task.safe, threshold: 0.9, indifference: 0.05, alpha: 0.05,
+//   #              beta: 0.05, max_trials: 100000, batch_size: 64}  (trials run between looks)
 //   confidence: 0.95
 #include <map>
 #include <string>

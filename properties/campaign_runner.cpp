@@ -1,7 +1,5 @@
 #include "properties/campaign_runner.hpp"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -112,23 +110,9 @@ class CampaignState {
 
   void start_clock() { start_ = Clock::now(); }
 
-  // Runs `indices` in parallel in `arena`, logging each trial as it finishes.
-  void run(tbb::task_arena& arena, const std::vector<uint64_t>& indices,
-           const TrialFunction& run_trial) {
-    arena.execute([&] {
-      tbb::parallel_for(size_t{0}, indices.size(), [&](size_t position) {
-        TrialRecord record;
-        record.index = indices[position];
-        const Clock::time_point trial_start = Clock::now();
-        try {
-          record.outcome = run_trial(record.index);
-        } catch (const std::exception& error) {
-          throw std::runtime_error("trial " + std::to_string(record.index) + ": " + error.what());
-        }
-        record.duration_s = seconds_since(trial_start);
-        add(std::move(record));
-      });
-    });
+  // Runs `indices` on `executor`, logging each trial as it finishes.
+  void run(TrialExecutor& executor, const std::vector<uint64_t>& indices) {
+    executor.run(indices, [this](TrialRecord record) { add(std::move(record)); });
   }
 
   void finish() {
@@ -277,6 +261,11 @@ CampaignPlan plan_campaign(const CampaignOptions& options) {
 }
 
 CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction& run_trial) {
+  ThreadTrialExecutor executor(options.threads, run_trial);
+  return run_campaign(options, executor);
+}
+
+CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& executor) {
   CampaignSummary summary;
   summary.fingerprint = options.fingerprint;
   summary.plan = plan_campaign(options);
@@ -294,11 +283,10 @@ CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction
            << state.resumed() << " already done in " << options.output_directory << "\n";
   }
 
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   state.start_clock();
   if (!options.sequential) {
     uint64_t next = 0;
-    state.run(arena, next_batch(state, next, summary.plan.trials, summary.plan.trials), run_trial);
+    state.run(executor, next_batch(state, next, summary.plan.trials, summary.plan.trials));
     summary.trials = summary.plan.trials;
   } else {
     const SequentialCampaignOptions& sequential = *options.sequential;
@@ -307,8 +295,7 @@ CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction
     uint64_t next = 0;
     while (test.decision() == SequentialDecision::continue_testing &&
            next < sequential.max_trials) {
-      state.run(arena, next_batch(state, next, sequential.max_trials, sequential.batch_size),
-                run_trial);
+      state.run(executor, next_batch(state, next, sequential.max_trials, sequential.batch_size));
       advance_sequential_test(test, sequential.property, state.records());
     }
     summary.trials = test.trials();

@@ -10,7 +10,6 @@
 //                  any thread count and for a resumed run, so it holds no timing
 //   timing.json    this invocation's timing (wall time, rate, trial times), also at the end
 #include <cstdint>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -19,14 +18,10 @@
 
 #include "properties/sequential_test.hpp"
 #include "properties/statistics.hpp"
+#include "properties/trial_executor.hpp"
 #include "properties/trial_log.hpp"
 
 namespace handover {
-
-// Runs trial `trial_index`; must depend on nothing but the index (and the campaign it closes
-// over), so a trial gives the same outcome whichever thread runs it and whenever. Called
-// concurrently from several threads.
-using TrialFunction = std::function<TrialOutcome(uint64_t trial_index)>;
 
 enum class SampleSizeMethod { hoeffding, clopper_pearson };
 
@@ -41,7 +36,7 @@ struct CampaignOptions {
   std::string output_directory = "out";
   // Identifies the campaign (say, a hash of its configuration and seed); required.
   std::string fingerprint;
-  int threads = 0;  // 0: as many as oneTBB sees
+  int threads = 0;  // 0: as many as oneTBB sees (per process, under MPI)
   double confidence = 0.95;
 
   // Fixed-N mode: `trials` if non-zero, else sized so every interval's half-width is at most
@@ -111,5 +106,8 @@ struct CampaignSummary {
 // the campaign with std::runtime_error naming the trial; the trials finished so far stay in
 // the log, so a rerun resumes from there.
 CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction& run_trial);
+// The same with the trials run by `executor` (MPI ranks, say) rather than this process's
+// threads; `options.threads` is then the executor's business.
+CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& executor);
 
 }  // namespace handover

@@ -1,11 +1,13 @@
 // handover campaign: a Monte-Carlo campaign of hand-over trials with faults, checked against
 // property suites, with each property's success probability and its confidence interval; or one
-// of its trials alone (--trial), as a counterexample's reproduce command runs it.
+// of its trials alone (--trial), as a counterexample's reproduce command runs it. Under mpirun or
+// srun (built with MPI) the campaign's trials are spread over the processes; rank 0 reports.
 #include <filesystem>
 #include <iostream>
 
 #include "core/atomic_file.hpp"
 #include "properties/counterexample.hpp"
+#include "properties/distributed_campaign.hpp"
 #include "properties/fig14.hpp"
 #include "tools/commands.hpp"
 #include "tools/config_paths.hpp"
@@ -80,14 +82,20 @@ void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) 
             << "/fig14.json.\n";
 }
 
-void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandOptions& o,
+                        const CampaignProcesses& processes) {
   const CampaignOptions options = campaign.runner_options(o.output, o.threads);
-  std::cout << "Campaign '" << campaign.config().name << "': " << plan_campaign(options).description
-            << ".\n";
+  if (processes.rank() == 0) {
+    std::cout << "Campaign '" << campaign.config().name
+              << "': " << plan_campaign(options).description;
+    if (processes.size() > 1) std::cout << ", over " << processes.size() << " MPI processes";
+    std::cout << ".\n";
+  }
   const std::string failures = o.output + "/failures";
-  const CampaignSummary summary =
-      run_campaign(options, [&](uint64_t trial) { return campaign(trial, failures); });
-  std::cout << summary.BriefReport();
+  const std::optional<CampaignSummary> summary =
+      processes.run(options, [&](uint64_t trial) { return campaign(trial, failures); });
+  if (!summary) return;  // not rank 0, which reports
+  std::cout << summary->BriefReport();
   const auto counterexample = worst_counterexample(
       campaign, recover_trial_log(o.output + "/trials.jsonl"), campaign.config().shrink);
   if (!counterexample) {
@@ -116,20 +124,25 @@ void add_campaign_command(CLI::App& app) {
   command->add_option("-o,--output", options->output,
                       "Output directory: trials.jsonl, summary.json, failures/ (rerun to resume)")
       ->capture_default_str();
-  command->add_option("--threads", options->threads, "Worker threads (0: all cores)")
+  command->add_option("--threads", options->threads, "Worker threads (0: all cores), per process under MPI")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   command->add_option("--trial", options->trial, "Run only this trial and print its verdicts");
   command->add_option("--set", options->overrides, "With --trial: change a drawn parameter (name=value)");
   command->add_option("--trace", options->trace, "With --trial: write the trial's trace here");
   command->callback([options] {
+    const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
     const ConfigMap root = ConfigMap::load_file(options->file);
-    if (root.has("kind") && root.text("kind") == "fig14") return run_fig14_campaign(root, *options);
+    const bool fig14 = root.has("kind") && root.text("kind") == "fig14";
+    if (processes.size() > 1 && (fig14 || options->trial))
+      throw std::invalid_argument("a Fig. 14 campaign or a single --trial runs in one process; "
+                                  "start it without mpirun or srun");
+    if (fig14) return run_fig14_campaign(root, *options);
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
     if (options->trial) return run_one_trial(campaign, *options);
     if (!options->overrides.empty() || !options->trace.empty())
       throw std::invalid_argument("--set and --trace go with --trial");
-    run_whole_campaign(campaign, *options);
+    run_whole_campaign(campaign, *options, processes);
   });
 }
 

@@ -195,6 +195,40 @@ TEST(CampaignRunner, AFailingTrialIsNamedAndFinishedTrialsAreKept) {
   EXPECT_EQ(calls, 10 - finished);
 }
 
+// Hands every batch's trials back in reverse order, each through its trials.jsonl line, as the
+// MPI executor does with other ranks' trials.
+class ReversingExecutor final : public TrialExecutor {
+ public:
+  void run(const std::vector<uint64_t>& indices, const Finished& finished) override {
+    for (auto index = indices.rbegin(); index != indices.rend(); ++index) {
+      TrialRecord record{*index, synthetic_trial(*index), 0.001};
+      finished(trial_record_from_json(nlohmann::json::parse(to_json(record).dump())));
+    }
+    batches.push_back(indices.size());
+  }
+  std::vector<size_t> batches;
+};
+
+TEST(CampaignRunner, AnyExecutorGivesTheSameSummary) {
+  testing::TempDir directory;
+  run_campaign(fixed_options(directory.file("threads"), 60, 2), synthetic_trial);
+  ReversingExecutor reversing;
+  run_campaign(fixed_options(directory.file("reversed"), 60, 2), reversing);
+  EXPECT_EQ(reversing.batches, std::vector<size_t>{60});
+  EXPECT_EQ(read_text_file(directory.file("threads/summary.json")),
+            read_text_file(directory.file("reversed/summary.json")));
+
+  run_campaign(sequential_options(directory.file("sequential_threads"), 8, 2), synthetic_trial);
+  ReversingExecutor sequential;
+  const CampaignSummary summary =
+      run_campaign(sequential_options(directory.file("sequential_reversed"), 8, 2), sequential);
+  // A decision within the budget, reached batch by batch.
+  EXPECT_NE(summary.sequential->decision, SequentialDecision::continue_testing);
+  EXPECT_EQ(sequential.batches.size(), (summary.trials + 7) / 8);
+  EXPECT_EQ(read_text_file(directory.file("sequential_threads/summary.json")),
+            read_text_file(directory.file("sequential_reversed/summary.json")));
+}
+
 TEST(CampaignRunner, ReportsPlanProgressAndATable) {
   testing::TempDir directory;
   CampaignOptions options = fixed_options(directory.file("out"), 20, 1);

@@ -10,3 +10,11 @@ add_test(NAME cli_bad_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.sh $<TARGET_FILE:handover>
     ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_inputs PROPERTIES LABELS unit)
+
+# The same campaign under mpirun -np 2 and in one process; it takes both cores.
+if(HANDOVER_WITH_MPI)
+  add_test(NAME cli_mpi_campaign
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_campaign.sh $<TARGET_FILE:handover>
+      ${PROJECT_SOURCE_DIR}/configs ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cli_mpi_campaign PROPERTIES LABELS unit PROCESSORS 2)
+endif()

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# A small hand-over campaign under `mpirun -np 2` against the same campaign in one process:
+# summary.json byte for byte and trials.jsonl the same trials (sorted by index; the wall time of
+# each trial aside), a resume under MPI from a log cut mid-line as a kill leaves it, and a
+# sequential test that decides identically.
+# Usage: test_mpi_campaign.sh <handover binary> <configs dir> <mpiexec>
+set -uo pipefail
+cli="$1" configs="$2" mpiexec="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+
+# CI runs as root in a container with 2 cores: allow root and more ranks than cores, and do
+# not ask for cross-memory attach between the ranks, which containers often forbid.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
+mpi() { "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$@"; }
+
+# The default campaign, cut short; and as a sequential test that decides after 8 trials
+# (p0 0.9, p1 0.6: eight successes take the log-likelihood ratio below log(0.05/0.95)).
+base() { sed -e "s|\.\./|$configs/|g" -e 's/^shrink: true/shrink: false/' "$configs/campaigns/default.yaml"; }
+base | sed 's/^trials: 200/trials: 8/' > fixed.yaml
+base | sed 's/^trials: 200/sequential: {property: task.decides_within_the_timeout, threshold: 0.75, indifference: 0.15, max_trials: 40, batch_size: 3}/' > sequential.yaml
+
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+run() {
+  local log="$1"
+  shift
+  if ! "$@" > "$log" 2>&1; then
+    cat "$log"
+    fail "$* exited non-zero"
+  fi
+}
+# The trials of a log sorted by index, without their wall times.
+trials() { sed -E -e 's/"duration_s":[^,]*,//' -e 's/^(.*"index":([0-9]+).*)$/\2 \1/' "$1" | sort -n | cut -d' ' -f2-; }
+same_summary() {
+  cmp -s "$1/summary.json" "$2/summary.json" || { fail "$2/summary.json differs from $1's"; diff "$1/summary.json" "$2/summary.json"; }
+}
+
+run single.txt "$cli" campaign fixed.yaml -o single --threads 2
+run mpi.txt mpi "$cli" campaign fixed.yaml -o mpi --threads 1
+grep -q "8 trials, over 2 MPI processes" mpi.txt || fail "mpirun did not give 2 MPI processes: $(head -1 mpi.txt)"
+[ "$(wc -l < single/trials.jsonl)" -eq 8 ] || fail "single/trials.jsonl does not hold 8 trials"
+same_summary single mpi
+cmp -s <(trials single/trials.jsonl) <(trials mpi/trials.jsonl) || fail "the trials of mpi/trials.jsonl differ"
+
+# A kill after 3 trials and half of the fourth line; the rerun resumes under MPI.
+{ head -3 mpi/trials.jsonl; sed -n 4p mpi/trials.jsonl | head -c 40; } > partial.jsonl
+mv partial.jsonl mpi/trials.jsonl
+rm mpi/summary.json
+run resume.txt mpi "$cli" campaign fixed.yaml -o mpi --threads 1
+grep -q '"resumed_trials": 3,' mpi/timing.json || fail "the resume did not take 3 trials: $(cat mpi/timing.json)"
+grep -q '"trials_run": 5,' mpi/timing.json || fail "the resume did not run the other 5"
+same_summary single mpi
+cmp -s <(trials single/trials.jsonl) <(trials mpi/trials.jsonl) || fail "the resumed trials.jsonl differs"
+
+run sequential_single.txt "$cli" campaign sequential.yaml -o sequential_single --threads 2
+run sequential_mpi.txt mpi "$cli" campaign sequential.yaml -o sequential_mpi --threads 1
+grep -q '"decision": "accept_h0"' sequential_single/summary.json ||
+  fail "the sequential test did not accept H0: $(cat sequential_single/summary.json)"
+grep -q 'accept_h0 after 8 trials' sequential_mpi.txt || fail "MPI: no decision after 8 trials"
+same_summary sequential_single sequential_mpi
+
+[ "$failures" -eq 0 ] && echo "MPI campaigns match one process" || exit 1
