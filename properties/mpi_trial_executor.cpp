@@ -18,9 +18,6 @@ namespace {
 // records, one JSON line each, or the error of a trial that threw; either asks for more.
 enum Tag : int { kChunk = 1, kStop = 2, kRecords = 3, kFailed = 4 };
 
-// A rank asking with t of all T threads gets t / (kShareOfRemaining T) of the batch's trials not
-// yet handed out: big chunks while much is left, single trials per thread at the end.
-constexpr uint64_t kShareOfRemaining = 2;
 // How long a rank with nothing to do sleeps between looks for a message. OpenMPI's blocking
 // calls busy-poll, which on a shared machine would take a core from the trials.
 constexpr std::chrono::microseconds kPollInterval{500};
@@ -29,16 +26,12 @@ constexpr std::chrono::microseconds kPollInterval{500};
 class ChunkDispenser {
  public:
   ChunkDispenser(const std::vector<uint64_t>& indices, int total_threads)
-      : indices_(indices), total_threads_(static_cast<uint64_t>(total_threads)) {}
+      : indices_(indices), total_threads_(total_threads) {}
 
   // Empty once everything is handed out or after stop().
   std::vector<uint64_t> take(int threads) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    const uint64_t left = indices_.size() - next_;
-    const uint64_t share = static_cast<uint64_t>(threads);
-    const uint64_t size = std::min(
-        left, std::max(share, (left * share + kShareOfRemaining * total_threads_ - 1) /
-                                  (kShareOfRemaining * total_threads_)));
+    const uint64_t size = chunk_size(indices_.size() - next_, threads, total_threads_);
     std::vector<uint64_t> chunk(indices_.begin() + static_cast<ptrdiff_t>(next_),
                                 indices_.begin() + static_cast<ptrdiff_t>(next_ + size));
     next_ += size;
@@ -53,7 +46,7 @@ class ChunkDispenser {
  private:
   std::mutex mutex_;
   std::vector<uint64_t> indices_;
-  uint64_t total_threads_;
+  int total_threads_;
   size_t next_ = 0;
 };
 
@@ -108,6 +101,12 @@ void hand_over_records(const std::string& lines, const TrialExecutor::Finished& 
 }
 
 }  // namespace
+
+uint64_t chunk_size(uint64_t left, int threads, int total_threads) {
+  const uint64_t share = static_cast<uint64_t>(threads);
+  const uint64_t divisor = 2 * static_cast<uint64_t>(total_threads);
+  return std::min(left, std::max(share, (left * share + divisor - 1) / divisor));
+}
 
 MpiTrialExecutor::MpiTrialExecutor(ThreadTrialExecutor& local)
     : local_(local), local_threads_(local.threads()) {

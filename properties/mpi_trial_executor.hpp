@@ -7,11 +7,17 @@
 // progress and reduces. Every other rank runs serve_trials: each chunk on its oneTBB threads,
 // the records sent back as trials.jsonl lines. Only the thread that made the executor calls
 // MPI (MPI_THREAD_FUNNELED), and it waits by polling with short sleeps, never spinning a core.
+#include <cstdint>
 #include <vector>
 
 #include "properties/trial_executor.hpp"
 
 namespace handover {
+
+// The chunk a rank with `threads` of all ranks' `total_threads` threads gets when `left` trials
+// of the batch are not handed out yet: threads / (2 total_threads) of them, at least one per
+// thread (and at most `left`). Big chunks early, single trials per thread at the end.
+uint64_t chunk_size(uint64_t left, int threads, int total_threads);
 
 class MpiTrialExecutor final : public TrialExecutor {
  public:

@@ -27,3 +27,7 @@ handover_test(test_properties_suite
 handover_test(test_properties_handover_campaign
   SOURCES test_distribution.cpp test_handover_campaign.cpp
   LIBRARIES handover::properties)
+if(HANDOVER_WITH_MPI)
+  handover_test(test_properties_mpi SOURCES test_mpi_trial_executor.cpp
+    LIBRARIES handover::properties)
+endif()
