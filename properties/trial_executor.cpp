@@ -27,7 +27,8 @@ TrialRecord run_timed_trial(const TrialFunction& run_trial, uint64_t index) {
 }  // namespace
 
 ThreadTrialExecutor::ThreadTrialExecutor(int threads, TrialFunction run_trial)
-    : arena_(threads > 0 ? threads : tbb::task_arena::automatic), run_trial_(std::move(run_trial)) {}
+    : arena_(threads > 0 ? threads : tbb::task_arena::automatic),
+      run_trial_(std::move(run_trial)) {}
 
 void ThreadTrialExecutor::run(const std::vector<uint64_t>& indices, const Finished& finished) {
   arena_.execute([&] {

@@ -8,4 +8,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   cmake ninja-build g++ libeigen3-dev libsundials-dev libyaml-cpp-dev nlohmann-json3-dev \
   libcli11-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev \
   liborocos-kdl-dev libbullet-dev libbullet-extras-dev \
-  libboost-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy clang libfuzzer-14-dev >/dev/null
+  libboost-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy clang \
+  libfuzzer-14-dev >/dev/null

@@ -18,9 +18,12 @@ mpi() { "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$@"; }
 
 # The default campaign, cut short; and as a sequential test that decides after 8 trials
 # (p0 0.9, p1 0.6: eight successes take the log-likelihood ratio below log(0.05/0.95)).
-base() { sed -e "s|\.\./|$configs/|g" -e 's/^shrink: true/shrink: false/' "$configs/campaigns/default.yaml"; }
+base() {
+  sed -e "s|\.\./|$configs/|g" -e 's/^shrink: true/shrink: false/' "$configs/campaigns/default.yaml"
+}
 base | sed 's/^trials: 200/trials: 8/' > fixed.yaml
-base | sed 's/^trials: 200/sequential: {property: task.decides_within_the_timeout, threshold: 0.75, indifference: 0.15, max_trials: 40, batch_size: 3}/' > sequential.yaml
+sprt='property: task.decides_within_the_timeout, threshold: 0.75, indifference: 0.15'
+base | sed "s/^trials: 200/sequential: {$sprt, max_trials: 40, batch_size: 3}/" > sequential.yaml
 
 failures=0
 fail() {
@@ -36,33 +39,43 @@ run() {
   fi
 }
 # The trials of a log sorted by index, without their wall times.
-trials() { sed -E -e 's/"duration_s":[^,]*,//' -e 's/^(.*"index":([0-9]+).*)$/\2 \1/' "$1" | sort -n | cut -d' ' -f2-; }
+trials() {
+  sed -E -e 's/"duration_s":[^,]*,//' -e 's/^(.*"index":([0-9]+).*)$/\2 \1/' "$1" |
+    sort -n | cut -d' ' -f2-
+}
 same_summary() {
-  cmp -s "$1/summary.json" "$2/summary.json" || { fail "$2/summary.json differs from $1's"; diff "$1/summary.json" "$2/summary.json"; }
+  if ! cmp -s "$1/summary.json" "$2/summary.json"; then
+    fail "$2/summary.json differs from $1's"
+    diff "$1/summary.json" "$2/summary.json"
+  fi
+}
+same_trials() {
+  cmp -s <(trials "$1/trials.jsonl") <(trials "$2/trials.jsonl") ||
+    fail "the trials of $2/trials.jsonl differ from $1's"
 }
 
 run single.txt "$cli" campaign fixed.yaml -o single --threads 2
 run mpi.txt mpi "$cli" campaign fixed.yaml -o mpi --threads 1
-grep -q "8 trials, over 2 MPI processes" mpi.txt || fail "mpirun did not give 2 MPI processes: $(head -1 mpi.txt)"
+grep -q "8 trials, over 2 MPI processes" mpi.txt || fail "not 2 MPI processes: $(head -1 mpi.txt)"
 [ "$(wc -l < single/trials.jsonl)" -eq 8 ] || fail "single/trials.jsonl does not hold 8 trials"
 same_summary single mpi
-cmp -s <(trials single/trials.jsonl) <(trials mpi/trials.jsonl) || fail "the trials of mpi/trials.jsonl differ"
+same_trials single mpi
 
 # A kill after 3 trials and half of the fourth line; the rerun resumes under MPI.
 { head -3 mpi/trials.jsonl; sed -n 4p mpi/trials.jsonl | head -c 40; } > partial.jsonl
 mv partial.jsonl mpi/trials.jsonl
 rm mpi/summary.json
 run resume.txt mpi "$cli" campaign fixed.yaml -o mpi --threads 1
-grep -q '"resumed_trials": 3,' mpi/timing.json || fail "the resume did not take 3 trials: $(cat mpi/timing.json)"
+grep -q '"resumed_trials": 3,' mpi/timing.json || fail "the resume did not take 3 trials"
 grep -q '"trials_run": 5,' mpi/timing.json || fail "the resume did not run the other 5"
 same_summary single mpi
-cmp -s <(trials single/trials.jsonl) <(trials mpi/trials.jsonl) || fail "the resumed trials.jsonl differs"
+same_trials single mpi
 
 run sequential_single.txt "$cli" campaign sequential.yaml -o sequential_single --threads 2
 run sequential_mpi.txt mpi "$cli" campaign sequential.yaml -o sequential_mpi --threads 1
 grep -q '"decision": "accept_h0"' sequential_single/summary.json ||
   fail "the sequential test did not accept H0: $(cat sequential_single/summary.json)"
-grep -q 'accept_h0 after 8 trials' sequential_mpi.txt || fail "MPI: no decision after 8 trials"
+grep -q 'accept_h0 after 8 trials' sequential_mpi.txt || fail "MPI: no decision after 8"
 same_summary sequential_single sequential_mpi
 
 [ "$failures" -eq 0 ] && echo "MPI campaigns match one process" || exit 1
