@@ -78,4 +78,14 @@ grep -q '"decision": "accept_h0"' sequential_single/summary.json ||
 grep -q 'accept_h0 after 8 trials' sequential_mpi.txt || fail "MPI: no decision after 8"
 same_summary sequential_single sequential_mpi
 
+# A trial that throws on any rank (its failing trace cannot be written: failures/ is a file)
+# ends the whole job with the trial named, and no summary.
+mkdir broken && touch broken/failures
+if mpi "$cli" campaign fixed.yaml -o broken --threads 1 > broken.txt 2>&1; then
+  fail "a throwing trial under MPI exited 0"
+fi
+grep -qE "handover: error: trial [0-9]+: .*Not a directory" broken.txt ||
+  fail "a throwing trial under MPI is not named: $(head -3 broken.txt)"
+[ ! -e broken/summary.json ] || fail "a throwing trial under MPI left a summary"
+
 [ "$failures" -eq 0 ] && echo "MPI campaigns match one process" || exit 1
