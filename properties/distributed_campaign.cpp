@@ -32,8 +32,9 @@ CampaignProcesses::CampaignProcesses() {
   initialised_ = true;
   if (provided < MPI_THREAD_FUNNELED) {
     MPI_Finalize();
-    throw std::runtime_error("the MPI library does not support MPI_THREAD_FUNNELED, which a "
-                             "campaign's threads need");
+    throw std::runtime_error(
+        "the MPI library does not support MPI_THREAD_FUNNELED, which a "
+        "campaign's threads need");
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
@@ -59,9 +60,10 @@ std::optional<CampaignSummary> CampaignProcesses::run(const CampaignOptions& opt
 
 CampaignProcesses::CampaignProcesses() {
   if (started_by_an_mpi_launcher()) {
-    throw std::runtime_error("this handover was built without MPI (HANDOVER_WITH_MPI=OFF), so "
-                             "under mpirun or srun every process would run the whole campaign; "
-                             "start it without a launcher or rebuild with MPI");
+    throw std::runtime_error(
+        "this handover was built without MPI (HANDOVER_WITH_MPI=OFF), so "
+        "under mpirun or srun every process would run the whole campaign; "
+        "start it without a launcher or rebuild with MPI");
   }
 }
 

@@ -1,7 +1,7 @@
 // The MPI exchange itself runs in the cli_mpi_campaign test (mpirun -np 2); here, the chunks.
-#include "properties/mpi_trial_executor.hpp"
-
 #include <gtest/gtest.h>
+
+#include "properties/mpi_trial_executor.hpp"
 
 namespace handover {
 namespace {

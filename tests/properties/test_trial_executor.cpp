@@ -1,5 +1,3 @@
-#include "properties/trial_executor.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +5,8 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+
+#include "properties/trial_executor.hpp"
 
 namespace handover {
 namespace {
