@@ -1,5 +1,6 @@
 // Robustness throughput on a long trace: samples per second, with the evaluator and result
-// reused as a Monte-Carlo campaign would reuse them.
+// reused as a Monte-Carlo campaign would reuse them. Campaign throughput: trials per second of
+// the Fig. 14 campaign (configs/campaigns/fig14.yaml's cells on the endpoint plant, one thread).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -7,6 +8,9 @@
 #include <vector>
 
 #include "core/random.hpp"
+#include "core/shipped_config.hpp"
+#include "plants/plant_factory.hpp"
+#include "properties/fig14.hpp"
 #include "properties/robustness.hpp"
 
 namespace handover {
@@ -61,6 +65,24 @@ BENCHMARK_CAPTURE(evaluate_formula, hand_over,
                   std::string("always[0,60] (mode == both implies eventually[0,1.5] "
                               "map_mode == both)"))
     ->Unit(benchmark::kMillisecond);
+
+// Fig. 14's 3 scenarios × 3 masses, `trials` per cell, one thread: items are trials.
+void fig14_campaign(benchmark::State& state) {
+  const PlantChoice plant = make_plant("endpoint", "");
+  const TaskConfig tasks = TaskConfig::load(shipped_config("task.yaml"));
+  Fig14Options options;
+  options.scenarios = {"transfer", "missed", "stuck"};
+  options.trials = static_cast<int>(state.range(0));
+  options.threads = 1;
+  for (auto _ : state) {
+    const Fig14Summary summary =
+        run_fig14(*plant.plant, plant.sample_period_s, tasks, shipped_config("pha_model.yaml"), options);
+    benchmark::DoNotOptimize(summary.cells.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 9 * state.range(0));
+}
+
+BENCHMARK(fig14_campaign)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace handover

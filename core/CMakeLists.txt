@@ -1,12 +1,14 @@
 add_library(handover_core
   atomic_file.cpp
   config.cpp
+  config_overrides.cpp
   csv.cpp
   error.cpp
   impedance_parameters.cpp
   levenberg_marquardt.cpp
   modes.cpp
   random.cpp
+  shipped_config.cpp
   task.cpp
   text_file.cpp
   trace.cpp

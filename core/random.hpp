@@ -13,6 +13,7 @@ enum class RandomPurpose : uint64_t {
   sensor_noise = 2,
   command_timing = 3,
   campaign_parameters = 4,
+  falsification = 5,
 };
 
 class RandomStream {

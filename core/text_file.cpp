@@ -25,4 +25,11 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+
+std::string path_beside(const std::string& file, const std::string& relative) {
+  const std::filesystem::path path(relative);
+  if (path.is_absolute()) return relative;
+  return (std::filesystem::path(file).parent_path() / path).lexically_normal().string();
+}
+
 }  // namespace handover

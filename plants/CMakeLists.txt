@@ -3,6 +3,7 @@ find_package(orocos_kdl REQUIRED)
 add_library(handover_plants
   cvode_integrator.cpp
   plant.cpp
+  plant_factory.cpp
   endpoint/endpoint_plant.cpp
   replay/trace_plant.cpp
   replay/trace_import.cpp

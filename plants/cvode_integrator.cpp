@@ -6,6 +6,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace handover {
@@ -100,6 +102,13 @@ void CvodeIntegrator::reset(double time_s, const Eigen::VectorXd& state) {
 
 void CvodeIntegrator::advance_to(double time_s) {
   if (time_s <= time_s_) return;
+  // Closer than CVODE can step ("tout too close to t0", when a breakpoint and a sample time
+  // differ by rounding): the state would move by far less than any tolerance, so only the
+  // clock advances.
+  if (time_s - time_s_ < 1e-12 * std::max(1.0, std::abs(time_s))) {
+    time_s_ = time_s;
+    return;
+  }
   check(CVodeSetStopTime(handles_->memory, time_s), "CVodeSetStopTime");
   realtype reached = time_s_;
   check(CVode(handles_->memory, time_s, handles_->state, &reached, CV_NORMAL), "CVode");

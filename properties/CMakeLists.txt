@@ -3,9 +3,11 @@ find_package(Boost 1.74 REQUIRED)
 
 add_library(handover_properties
   campaign_config.cpp
+  campaign_falsification.cpp
   campaign_runner.cpp
   counterexample.cpp
   distribution.cpp
+  falsification.cpp
   estimate_signals.cpp
   fig14.cpp
   formula.cpp

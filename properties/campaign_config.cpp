@@ -1,38 +1,53 @@
 #include "properties/campaign_config.hpp"
-#include "core/text_file.hpp"
-
-#include "core/task.hpp"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cmath>
+
+#include "core/csv.hpp"
+#include "core/task.hpp"
+#include "core/text_file.hpp"
+#include "plants/plant_factory.hpp"
 
 namespace handover {
 namespace {
 
-std::string beside(const std::string& file, const std::string& relative) {
-  const std::filesystem::path path(relative);
-  if (path.is_absolute()) return relative;
-  return (std::filesystem::path(file).parent_path() / path).lexically_normal().string();
+constexpr const char* kSetPrefix = "plant.";
+constexpr const char* kScalePrefix = "plant_scale.";
+
+// A plant parameter must change a number of the plant's config, to values the plant accepts:
+// the plant is built at both ends of the distribution's range.
+void check_plant_parameter(const PlantFactory& plant, const ConfigMap& parameters,
+                           const std::string& name, const Distribution& distribution) {
+  for (double value : {distribution.lower(), distribution.upper()}) {
+    if (!std::isfinite(value)) continue;
+    try {
+      plant.make({*plant_override(name, value)});
+    } catch (const std::exception& e) {
+      throw parameters.error(name, "the " + plant.name() + " plant rejects " + name + " = " +
+                                       format_number(value) + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace
 
+std::optional<NumberOverride> plant_override(const std::string& name, double value) {
+  for (const char* prefix : {kSetPrefix, kScalePrefix}) {
+    const std::string p = prefix;
+    if (name.rfind(p, 0) == 0 && name.size() > p.size())
+      return NumberOverride{name.substr(p.size()), value, p == kScalePrefix};
+  }
+  return std::nullopt;
+}
+
 const std::vector<ParameterSpec>& campaign_parameters() {
   static const std::vector<ParameterSpec> specs = {
       {"object_mass_kg", std::nullopt, {0.0, 100.0}, "mass of the object handed over (known to the estimator)"},
-      {"plant.wam2_mass_scale", 1.0, {0.1, 10.0}, "WAM2's true effective mass over the model's m2"},
-      {"plant.wam2_stiffness_scale", 1.0, {0.1, 10.0}, "WAM2's true K_P2 over the model's"},
-      {"plant.wam2_damping_scale", 1.0, {0.1, 10.0}, "WAM2's true K_D2 over the model's"},
-      {"plant.bias_sigma_N", std::nullopt, kNonNegative, "σ of the per-trial gravity-compensation bias force"},
-      {"plant.coulomb_friction_N", std::nullopt, kNonNegative, "Coulomb friction per axis"},
-      {"plant.encoder_offset_sigma_m", std::nullopt, kNonNegative, "σ of the per-trial encoder offset"},
-      {"plant.position_noise_sigma_m", std::nullopt, kNonNegative, "encoder position noise σ"},
       {"fault.dropout_start_s", std::nullopt, kNonNegative, "start of a sensor dropout"},
       {"fault.dropout_duration_s", 0.0, kNonNegative, "length of a sensor dropout (0: none)"},
       {"fault.glitch_time_s", std::nullopt, kNonNegative, "time of a one-sample encoder glitch"},
       {"fault.glitch_magnitude_m", 0.0, {-1.0, 1.0}, "size of the glitch along z (0: none)"},
+      {"fault.command_delay_s", 0.0, {0.0, 10.0}, "the plant acts on each hand command this late"},
   };
   return specs;
 }
@@ -45,9 +60,15 @@ CampaignConfig CampaignConfig::load(const std::string& path) {
   c.name = root.text("name");
   c.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9.007e15}));
   c.plant = root.text_or("plant", c.plant);
-  if (root.has("plant_config")) c.plant_config = beside(path, root.text("plant_config"));
-  c.task = beside(path, root.text("task"));
-  c.model = beside(path, root.text("model"));
+  if (root.has("plant_config")) c.plant_config = path_beside(path, root.text("plant_config"));
+  std::optional<PlantFactory> plant;
+  try {
+    plant.emplace(c.plant, c.plant_config);
+  } catch (const std::invalid_argument& e) {
+    throw root.error("plant", e.what());
+  }
+  c.task = path_beside(path, root.text("task"));
+  c.model = path_beside(path, root.text("model"));
   if (root.has("estimator")) {
     const ConfigMap estimator = root.map("estimator");
     c.estimator = estimator.text_or("name", c.estimator);
@@ -62,17 +83,26 @@ CampaignConfig CampaignConfig::load(const std::string& path) {
   if (root.has("parameters")) {
     const ConfigMap parameters = root.map("parameters");
     for (const std::string& name : parameters.keys()) {
+      if (const auto o = plant_override(name, 1.0)) {
+        // plant.<field> sets a number of the plant's config, plant_scale.<field> scales it.
+        Distribution distribution = Distribution::read(parameters, name, o->scale ? std::optional(1.0) : std::nullopt,
+                                                       o->scale ? kNonNegative : Range{});
+        check_plant_parameter(*plant, parameters, name, distribution);
+        c.parameters.emplace(name, std::move(distribution));
+        continue;
+      }
       const auto& specs = campaign_parameters();
       auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == name; });
       if (spec == specs.end()) {
         std::string known;
-        for (const ParameterSpec& s : specs) known += (known.empty() ? "" : ", ") + s.name;
-        throw parameters.error(name, "unknown parameter '" + name + "'; known: " + known);
+        for (const ParameterSpec& s : specs) known += s.name + ", ";
+        throw parameters.error(name, "unknown parameter '" + name + "'; known: " + known + kSetPrefix +
+                                         "<a number of the plant's config>, " + kScalePrefix + "<the same, scaled>");
       }
       c.parameters.emplace(name, Distribution::read(parameters, name, spec->nominal, spec->range));
     }
   }
-  for (const std::string& suite : root.text_list("suites")) c.suites.push_back(beside(path, suite));
+  for (const std::string& suite : root.text_list("suites")) c.suites.push_back(path_beside(path, suite));
   c.confidence = root.number_or("confidence", c.confidence, {0.5, 0.999999});
   c.trials = static_cast<uint64_t>(root.integer_or("trials", 0, {0, 1e9}));
   c.target_half_width = root.number_or("target_half_width", 0.0, {0.0, 0.5});

@@ -11,7 +11,9 @@
 //   estimator: {name: kbest, k: 20}
 //   policy: estimate-driven           # optional: overrides the task file's
 //   scenarios: [transfer, missed, stuck, slipped]   # trial i runs scenarios[i mod n]
-//   parameters: {object_mass_kg: {uniform: [0.55, 2.05]}, plant.coulomb_friction_N: ...}
+//   parameters: {object_mass_kg: {uniform: [0.55, 2.05]}, fault.command_delay_s: ...,
+//                plant.unmodelled_effects.coulomb_friction_N: ...,    # sets a number of the
+//                plant_scale.impedance.wam2_mass_kg: ...}             # plant's YAML, or scales it
 //   suites: [../suites/estimator.yaml]
 //   trials: 400                       # or target_half_width: 0.05, or sequential: {...}
 //   confidence: 0.95
@@ -19,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_overrides.hpp"
 #include "properties/campaign_runner.hpp"
 #include "properties/distribution.hpp"
 
@@ -49,7 +52,11 @@ struct CampaignConfig {
   static CampaignConfig load(const std::string& path);
 };
 
-// The parameters a campaign may draw, with the fault-free value shrinking moves toward
+// The change a plant parameter (plant.<field>: set, plant_scale.<field>: scale) makes to the
+// plant's config; none for the other parameters.
+std::optional<NumberOverride> plant_override(const std::string& name, double value);
+
+// The parameters other than the plant's a campaign may draw, with the fault-free value shrinking moves toward
 // (none: not shrunk) and the allowed range.
 struct ParameterSpec {
   std::string name;

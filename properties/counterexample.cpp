@@ -10,6 +10,21 @@
 namespace handover {
 namespace {
 
+// How far a trial's faults and mismatches are from the nominal case: the sum over the
+// parameters that have a nominal value of |value − nominal| over the width of their range.
+double distance_from_nominal(const CampaignConfig& config, const TrialParameters& parameters) {
+  double distance = 0.0;
+  for (const auto& [name, distribution] : config.parameters) {
+    const auto value = parameters.find(name);
+    if (!distribution.nominal() || value == parameters.end()) continue;
+    const double width = distribution.upper() - distribution.lower();
+    if (width > 0.0 && std::isfinite(width)) distance += std::abs(value->second - *distribution.nominal()) / width;
+  }
+  return distance;
+}
+
+}  // namespace
+
 std::string reproduce_command(const CampaignConfig& config, uint64_t trial, const TrialParameters& p) {
   std::ostringstream command;
   command << "handover campaign " << config.file << " --trial " << trial;
@@ -17,8 +32,6 @@ std::string reproduce_command(const CampaignConfig& config, uint64_t trial, cons
   command << " --trace trial_" << trial << ".csv";
   return command.str();
 }
-
-}  // namespace
 
 nlohmann::json Counterexample::to_json() const {
   return {{"trial", trial},
@@ -35,7 +48,9 @@ std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campa
                                                    const std::vector<TrialRecord>& records,
                                                    bool shrink) {
   std::optional<Counterexample> worst;
-  double worst_robustness = std::numeric_limits<double>::infinity();
+  // Lowest robustness first; among equals (every boolean failure is −∞), the trial nearest the
+  // nominal case; then the lowest index.
+  std::pair<double, double> worst_key{std::numeric_limits<double>::infinity(), 0.0};
   for (const TrialRecord& record : records)
     for (const auto& [property, holds] : record.outcome.verdicts) {
       // outcome.* are indicators whose rates the campaign reports, not requirements.
@@ -44,8 +59,10 @@ std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campa
       // A failure without a finite margin (a boolean one) ranks as the worst of all.
       const double value = robustness.contains(property) ? robustness[property].get<double>()
                                                          : -std::numeric_limits<double>::infinity();
-      if (worst && !(value < worst_robustness)) continue;
-      worst_robustness = value;
+      const std::pair<double, double> key{
+          value, distance_from_nominal(campaign.config(), record.outcome.details["parameters"].get<TrialParameters>())};
+      if (worst && !(key < worst_key)) continue;
+      worst_key = key;
       worst = Counterexample{};
       worst->trial = record.index;
       worst->property = property;
@@ -57,12 +74,10 @@ std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campa
   worst->minimal = worst->original;
   if (shrink) {
     std::vector<ShrinkParameter> movable;
-    for (const ParameterSpec& spec : campaign_parameters()) {
-      auto found = worst->original.find(spec.name);
-      const auto& distribution = campaign.config().parameters.find(spec.name);
-      if (found == worst->original.end() || !distribution->second.nominal()) continue;
-      movable.push_back({spec.name, found->second, *distribution->second.nominal(),
-                         distribution->second.lower(), distribution->second.upper()});
+    for (const auto& [name, distribution] : campaign.config().parameters) {
+      if (!distribution.nominal()) continue;
+      movable.push_back({name, worst->original.at(name), *distribution.nominal(),
+                         distribution.lower(), distribution.upper()});
     }
     auto with = [&](const std::vector<double>& values) {
       TrialParameters p = worst->original;

@@ -24,8 +24,13 @@ struct Counterexample {
   nlohmann::json to_json() const;
 };
 
-// The failing trial whose failing property has the lowest robustness (ties: lowest index);
-// none if every trial passed.
+// `handover campaign <file> --trial <trial> --set name=value ...`: the trial with these parameters.
+std::string reproduce_command(const CampaignConfig& config, uint64_t trial, const TrialParameters& parameters);
+
+// The failing trial whose failing property has the lowest robustness; ties (every boolean
+// failure has robustness −∞) go to the trial whose parameters are nearest their nominal values
+// (the sum of |value − nominal| over each range's width), then to the lowest index. None if
+// every trial passed.
 std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
                                                    const std::vector<TrialRecord>& records,
                                                    bool shrink);

@@ -13,6 +13,8 @@ namespace handover {
 namespace {
 
 const char kStatePrefix[] = "est_";
+// The trailing window of nees_average: 50 estimator steps of 0.1 s.
+constexpr double kNeesWindow_s = 5.0;
 const char kProbabilityPrefix[] = "p_";
 
 bool starts_with(std::string_view text, std::string_view prefix) {
@@ -45,6 +47,44 @@ void add_estimate_error(SignalTable* table) {
     table->add_numeric("estimate_error", distance_m(*table, kStatePrefix, "pos_"));
 }
 
+// NEES of the estimate against the plant's true state (plants/true_state.hpp) per sample: the
+// sum over the axes of eᵀ P⁻¹ e, e = (est_s − true_s, est_vs − true_vs), P the recorded 2×2
+// covariance block. None unless the table has all of those columns.
+void add_nees(SignalTable* table) {
+  const std::vector<std::string> axes = {"x", "y", "z"};
+  for (const std::string& s : axes)
+    for (const std::string& name : {kStatePrefix + s, kStatePrefix + ("v" + s), "true_" + s, "true_v" + s,
+                                    "cov_" + s + "_" + s, "cov_" + s + "_v" + s, "cov_v" + s + "_v" + s})
+      if (table->numeric_index(name) < 0) return;
+  std::vector<double> nees(table->size(), 0.0);
+  for (const std::string& s : axes) {
+    const auto& position = table->numeric(kStatePrefix + s);
+    const auto& velocity = table->numeric(kStatePrefix + ("v" + s));
+    const auto& true_position = table->numeric("true_" + s);
+    const auto& true_velocity = table->numeric("true_v" + s);
+    const auto& a = table->numeric("cov_" + s + "_" + s);
+    const auto& b = table->numeric("cov_" + s + "_v" + s);
+    const auto& c = table->numeric("cov_v" + s + "_v" + s);
+    for (std::size_t i = 0; i < nees.size(); ++i) {
+      const double ep = position[i] - true_position[i], ev = velocity[i] - true_velocity[i];
+      // [ep ev] [a b; b c]⁻¹ [ep ev]ᵀ with the inverse [c −b; −b a] / (ac − b²).
+      nees[i] += (c[i] * ep * ep - 2.0 * b[i] * ep * ev + a[i] * ev * ev) / (a[i] * c[i] - b[i] * b[i]);
+    }
+  }
+  // Its mean over the samples of the trailing window (t − W, t]: a consistent estimator's
+  // 6-dimensional NEES averaged over n samples lies in the χ²(6n)/n interval (docs/properties.md).
+  std::vector<double> average(nees.size());
+  const std::vector<double>& times_s = table->times_s();
+  double sum = 0.0;
+  for (std::size_t i = 0, first = 0; i < nees.size(); ++i) {
+    sum += nees[i];
+    while (times_s[first] <= times_s[i] - kNeesWindow_s) sum -= nees[first++];
+    average[i] = sum / static_cast<double>(i - first + 1);
+  }
+  table->add_numeric("nees", std::move(nees));
+  table->add_numeric("nees_average", std::move(average));
+}
+
 }  // namespace
 
 SignalTable make_run_signal_table(const Trace& trace, bool recorded_estimates) {
@@ -69,6 +109,7 @@ SignalTable make_run_signal_table(const Trace& trace, bool recorded_estimates) {
       map_modes.push_back(static_cast<int>(std::lround(trace.extra(row, map_column))));
     add_map_mode(std::move(map_modes), &table);
     add_estimate_error(&table);
+    add_nees(&table);
   }
   return table;
 }
@@ -130,7 +171,7 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
 
 bool is_estimate_signal(std::string_view name) {
   return name == "map_mode" || name == "captured_mass" || name == "recovered" ||
-         name == "estimate_error" ||
+         name == "estimate_error" || starts_with(name, "nees") || starts_with(name, "cov_") ||
          starts_with(name, kProbabilityPrefix) || starts_with(name, kStatePrefix);
 }
 

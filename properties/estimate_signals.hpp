@@ -11,8 +11,10 @@ namespace handover {
 
 // make_signal_table's signals plus `tracking_error` = |pos - xd2| (Euclidean, metres). A trace
 // recorded with the estimator in the loop (a `map_mode_index` column) also gives `map_mode` and
-// `estimate_error`, unless `recorded_estimates` is false: then the estimate columns it carries
-// are left out, so that an est.csv can provide them instead.
+// `estimate_error`, and, when the plant recorded WAM2's true state (plants/true_state.hpp),
+// `nees` (the estimate's normalised estimation error squared against it, 6 degrees of freedom)
+// and `nees_average` (its mean over the trailing 5 s); unless `recorded_estimates` is false:
+// then the estimate columns it carries are left out, so that an est.csv can provide them instead.
 SignalTable make_run_signal_table(const Trace& trace, bool recorded_estimates = true);
 
 // Adds an est.csv (see pha/trace_estimation.hpp) to a table made from the trace it was

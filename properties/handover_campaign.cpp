@@ -16,18 +16,11 @@ double value_or(const TrialParameters& parameters, const std::string& name, doub
   return found == parameters.end() ? fallback : found->second;
 }
 
-// The plant as this trial's parameters make it: model mismatch and unmodelled effects.
-EndpointPlantConfig trial_plant(EndpointPlantConfig config, const TrialParameters& p) {
-  ImpedanceParameters& impedance = config.impedance;
-  impedance.wam2_mass_kg *= value_or(p, "plant.wam2_mass_scale", 1.0);
-  impedance.wam2_stiffness_N_per_m *= value_or(p, "plant.wam2_stiffness_scale", 1.0);
-  impedance.wam2_damping_N_s_per_m *= value_or(p, "plant.wam2_damping_scale", 1.0);
-  UnmodelledEffects& e = config.effects;
-  e.gravity_compensation_bias_sigma_N = value_or(p, "plant.bias_sigma_N", e.gravity_compensation_bias_sigma_N);
-  e.coulomb_friction_N = value_or(p, "plant.coulomb_friction_N", e.coulomb_friction_N);
-  e.encoder_offset_sigma_m = value_or(p, "plant.encoder_offset_sigma_m", e.encoder_offset_sigma_m);
-  config.noise.position_sigma_m = value_or(p, "plant.position_noise_sigma_m", config.noise.position_sigma_m);
-  return config;
+std::vector<NumberOverride> plant_overrides(const TrialParameters& parameters) {
+  std::vector<NumberOverride> overrides;
+  for (const auto& [name, value] : parameters)
+    if (auto o = plant_override(name, value)) overrides.push_back(*o);
+  return overrides;
 }
 
 SensorFaults trial_faults(const TrialParameters& p) {
@@ -40,11 +33,8 @@ SensorFaults trial_faults(const TrialParameters& p) {
 HandoverCampaign::HandoverCampaign(CampaignConfig config)
     : config_(std::move(config)),
       tasks_(TaskConfig::load(config_.task)),
-      plant_config_(EndpointPlantConfig::load(
-          config_.plant_config.empty() ? std::string(HANDOVER_CONFIG_DIR) + "/plant_endpoint.yaml"
-                                       : config_.plant_config)) {
-  if (config_.plant != "endpoint")
-    throw InputError(config_.file, 0, "plant", "campaigns run on the endpoint plant only so far");
+      plant_(config_.plant, config_.plant_config),
+      nominal_plant_(plant_.make()) {
   for (const std::string& scenario : config_.scenarios) tasks_.task(scenario);  // known names
   for (const std::string& suite : config_.suites) suites_.push_back(PropertySuite::load_file(suite));
   make_estimator(config_.estimator, discretise(PhaModel::load(config_.model)), {config_.k});
@@ -64,10 +54,13 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   Task task = tasks_.task(result.scenario);
   if (!config_.policy.empty()) task.executive.policy = *parse_policy(config_.policy);
   const double mass = value_or(parameters, "object_mass_kg", 2.05);
-  const EndpointPlant plant(trial_plant(plant_config_, parameters));
+  const std::vector<NumberOverride> overrides = plant_overrides(parameters);
+  const PlantChoice trial_plant = overrides.empty() ? PlantChoice{} : plant_.make(overrides);
+  const PlantChoice& plant = overrides.empty() ? nominal_plant_ : trial_plant;
   const DiscreteModel model = discretise(PhaModel::load(config_.model, mass));
-  OnlineTrialOptions options{config_.estimator, {config_.k}, trial_faults(parameters)};
-  result.run = run_online_trial(plant, plant.config().sample_period_s, task, model,
+  OnlineTrialOptions options{config_.estimator, {config_.k}, trial_faults(parameters),
+                             value_or(parameters, "fault.command_delay_s", 0.0)};
+  result.run = run_online_trial(*plant.plant, plant.sample_period_s, task, model,
                                 {mass, config_.seed, trial}, options);
 
   TrialOutcome& outcome = result.outcome;

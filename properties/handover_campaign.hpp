@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/task.hpp"
-#include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/plant_factory.hpp"
 #include "properties/campaign_config.hpp"
 #include "properties/online_trial.hpp"
 #include "properties/property_suite.hpp"
@@ -40,7 +40,8 @@ class HandoverCampaign {
  private:
   CampaignConfig config_;
   TaskConfig tasks_;
-  EndpointPlantConfig plant_config_;
+  PlantFactory plant_;
+  PlantChoice nominal_plant_;  // for trials that change none of the plant's numbers
   std::vector<PropertySuite> suites_;
 };
 

@@ -1,5 +1,6 @@
 #include "properties/online_trial.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,9 +10,10 @@ namespace {
 constexpr const char* kPhaseColumn = "executive_phase";
 
 // Appends the estimator's per-step output as extra columns: map_mode_index, p_<mode>...,
-// est_<state>..., captured_mass, then the executive's phase.
+// est_<state>..., captured_mass, the 2×2 covariance block of each position state s whose
+// velocity vs is a state too (cov_s_s, cov_s_vs, cov_vs_vs), then the executive's phase.
 void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector<EstimateRow>& rows,
-                          const std::vector<double>& phases) {
+                          const std::vector<Eigen::MatrixXd>& covariances, const std::vector<double>& phases) {
   auto column = [&](auto value_of) {
     std::vector<double> values;
     for (const EstimateRow& row : rows) values.push_back(value_of(row));
@@ -25,7 +27,25 @@ void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector
     trace.add_extra_column("est_" + model.state_names[i],
                            column([i](const EstimateRow& r) { return r.state_mean[i]; }));
   trace.add_extra_column("captured_mass", column([](const EstimateRow& r) { return r.captured_mass; }));
+  const std::vector<std::string>& states = model.state_names;
+  auto entry = [&](size_t i, size_t j) {
+    std::vector<double> values;
+    for (const Eigen::MatrixXd& covariance : covariances) values.push_back(covariance(i, j));
+    trace.add_extra_column("cov_" + states[i] + "_" + states[j], values);
+  };
+  for (size_t p = 0; p < states.size(); ++p) {
+    const auto v = std::find(states.begin(), states.end(), "v" + states[p]);
+    if (v == states.end()) continue;
+    const size_t vi = static_cast<size_t>(v - states.begin());
+    entry(p, p), entry(p, vi), entry(vi, vi);
+  }
   trace.add_extra_column(kPhaseColumn, phases);
+}
+
+// The task as a plant whose hands act `delay_s` late carries it out.
+void delay_commands(const Task& believed, double delay_s, Task& acted) {
+  acted = believed;
+  for (CommandWindow& window : acted.commands) window.start_s += delay_s;
 }
 
 }  // namespace
@@ -52,12 +72,17 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   Task task = scripted;
   TaskExecutive executive(scripted, period);
   auto estimator = make_estimator(options.estimator, discrete, options.estimator_options);
-  auto state = plant.start(task, conditions);
+  const bool delayed = options.command_delay_s > 0.0;
+  Task acted;  // what the plant carries out when its commands are delayed
+  if (delayed) delay_commands(task, options.command_delay_s, acted);
+  const Task& plant_task = delayed ? acted : task;
+  auto state = plant.start(plant_task, conditions);
 
   OnlineTrial trial;
   Trace& trace = trial.trace;
   trace.extra_columns = plant.extra_columns();
   std::vector<double> phases;
+  std::vector<Eigen::MatrixXd> covariances;
   const SensorFaults& faults = options.sensor_faults;
   auto record = [&](PlantSample&& sample) {
     TraceSample& s = sample.sample;
@@ -69,17 +94,20 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     }
     if (faults.glitch_magnitude_m != 0.0 && std::abs(t - faults.glitch_time_s) < 0.5 * period)
       s.position_m.z() -= faults.glitch_magnitude_m;
+    if (delayed) s.command = task.command_at(t);
     trace.samples.push_back(s);
     trace.extra_values.insert(trace.extra_values.end(), sample.extras.begin(), sample.extras.end());
   };
   auto after_estimate = [&](double time_s) {
     const EstimateStep& e = estimator->estimate();
     trial.estimates.push_back({time_s, e.map_mode, e.mode_probabilities, e.state_mean, e.captured_mass});
+    covariances.push_back(e.state_covariance);
     executive.update(time_s, e, task);
+    if (delayed) delay_commands(task, options.command_delay_s, acted);  // the plan may have changed
     phases.push_back(static_cast<double>(executive.phase()));
   };
   // Columns are resolved once on the first sample, then read at each new row.
-  record(plant.sample(*state, task));
+  record(plant.sample(*state, plant_task));
   std::vector<TraceColumn> inputs, observations;
   for (const std::string& name : model.input_columns) inputs.emplace_back(trace, name, "the plant's trace");
   for (const std::string& name : model.observation_columns)
@@ -94,7 +122,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
 
   const long steps = std::lround(std::floor(task.duration_s / period + 1e-9));
   for (long k = 1; k <= steps; ++k) {
-    record(plant.advance(*state, task, k * period));
+    record(plant.advance(*state, plant_task, k * period));
     const TraceSample& previous = trace.samples[k - 1];
     const int command = previous.command
                             ? model.command_index(std::string(to_string(*previous.command)))
@@ -105,7 +133,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     estimator->step(command, 0.5 * (u_before + u_now), y);
     after_estimate(trace.samples[k].time_s);
   }
-  add_estimate_columns(trace, model, trial.estimates, phases);
+  add_estimate_columns(trace, model, trial.estimates, covariances, phases);
   if (trace.has_true_mode()) trial.outcome = classify_outcome(trace);
   trial.decided_at_s = executive.decided_at_s();
   return trial;

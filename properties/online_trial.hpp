@@ -33,6 +33,9 @@ struct OnlineTrialOptions {
   std::string estimator = "kbest";
   EstimatorOptions estimator_options;
   SensorFaults sensor_faults;
+  // An actuation fault: the plant acts on every hand command this many seconds after the
+  // estimator and the executive believe it was given (the trace records the believed commands).
+  double command_delay_s = 0.0;
 };
 
 struct OnlineTrial {

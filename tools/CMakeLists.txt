@@ -9,7 +9,6 @@ add_executable(handover
   command_import.cpp
   command_plot.cpp
   command_simulate.cpp
-  config_paths.cpp
   run_process.cpp
 )
 target_link_libraries(handover PRIVATE handover::properties handover::plants handover::pha

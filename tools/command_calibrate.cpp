@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "core/config.hpp"
+#include "core/shipped_config.hpp"
 #include "pha/impedance_calibration.hpp"
 #include "pha/trace_estimation.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 
 namespace handover::cli {
 namespace {

@@ -5,10 +5,13 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
+#include "core/shipped_config.hpp"
+#include "core/text_file.hpp"
+#include "plants/plant_factory.hpp"
+#include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/fig14.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 
 namespace handover::cli {
 namespace {
@@ -20,6 +23,8 @@ struct CampaignCommandOptions {
   std::optional<uint64_t> trial;
   std::vector<std::string> overrides;
   std::string trace;
+  std::string falsify;  // a property to search for failures of
+  FalsificationOptions falsification;
 };
 
 TrialParameters with_overrides(TrialParameters parameters, const std::vector<std::string>& overrides) {
@@ -52,8 +57,21 @@ void run_one_trial(const HandoverCampaign& campaign, const CampaignCommandOption
   }
 }
 
-// kind: fig14: the paper's Fig. 14 as a campaign file.
+// kind: fig14: the paper's Fig. 14 as a campaign file, on any plant (plant, plant_config, task
+// and model as in other campaign files; the endpoint plant and the shipped files by default).
 void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) {
+  auto file_or = [&](const std::string& key, const std::string& fallback) {
+    return root.has(key) ? path_beside(o.file, root.text(key)) : fallback;
+  };
+  const std::string plant_name = root.text_or("plant", "endpoint");
+  const std::string task = file_or("task", shipped_config("task.yaml"));
+  const std::string model = file_or("model", shipped_config("pha_model.yaml"));
+  std::optional<PlantChoice> plant;
+  try {
+    plant = make_plant(plant_name, file_or("plant_config", ""));
+  } catch (const std::invalid_argument& e) {
+    throw root.error("plant", e.what());
+  }
   Fig14Options options;
   options.scenarios = root.text_list("scenarios");
   options.masses_kg = root.numbers("masses_kg", 0, {0.0, 100.0});
@@ -65,19 +83,34 @@ void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) 
   root.text("kind");
   root.text("name");
   root.reject_unknown_keys();
-  const PlantChoice plant = make_plant("endpoint", "");
-  const Fig14Summary summary = run_fig14(*plant.plant, plant.sample_period_s,
-                                         TaskConfig::load(shipped_config("task.yaml")),
-                                         shipped_config("pha_model.yaml"), options);
+  const Fig14Summary summary =
+      run_fig14(*plant->plant, plant->sample_period_s, TaskConfig::load(task), model, options);
   std::filesystem::create_directories(o.output);
   AtomicFile file(o.output + "/fig14.json");
   nlohmann::json json = summary.to_json(options);
-  json["plant"] = "endpoint";
+  json["plant"] = plant_name;
   file.stream() << json.dump(2) << '\n';
   file.commit();
   std::cout << summary.table() << "Wall time " << summary.wall_time_s << " s for "
             << summary.cells.size() * options.trials << " trials; written to " << o.output
             << "/fig14.json.\n";
+}
+
+void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+  FalsificationOptions options = o.falsification;
+  options.seed = campaign.config().seed;
+  const uint64_t trial = o.trial.value_or(0);
+  const CampaignFalsification found = falsify(campaign, o.falsify, trial, options);
+  std::filesystem::create_directories(o.output);
+  AtomicFile file(o.output + "/falsification.json");
+  file.stream() << found.to_json().dump(2) << '\n';
+  file.commit();
+  std::cout << "Falsifying " << found.property << " on trial " << trial << " over";
+  for (const std::string& name : found.varied) std::cout << ' ' << name;
+  std::cout << ": lowest robustness " << found.robustness << " in " << found.evaluations << " runs ("
+            << (found.robustness < 0.0 ? "falsified" : "not falsified") << ") at:";
+  for (const auto& [name, value] : found.parameters) std::cout << ' ' << name << '=' << value;
+  std::cout << "\nReproduce: " << found.reproduce << "\nDetails in " << o.output << "/falsification.json.\n";
 }
 
 void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
@@ -122,10 +155,22 @@ void add_campaign_command(CLI::App& app) {
   command->add_option("--trial", options->trial, "Run only this trial and print its verdicts");
   command->add_option("--set", options->overrides, "With --trial: change a drawn parameter (name=value)");
   command->add_option("--trace", options->trace, "With --trial: write the trial's trace here");
+  command->add_option("--falsify", options->falsify,
+                      "Search the parameters' ranges for the lowest robustness of this property "
+                      "(suite.property) on trial --trial (default 0); writes falsification.json");
+  command->add_option("--samples", options->falsification.samples,
+                      "With --falsify: uniform draws over the box before the local search")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  command->add_option("--evaluations", options->falsification.max_evaluations,
+                      "With --falsify: runs in all")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   command->callback([options] {
     const ConfigMap root = ConfigMap::load_file(options->file);
     if (root.has("kind") && root.text("kind") == "fig14") return run_fig14_campaign(root, *options);
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
+    if (!options->falsify.empty()) return run_falsification(campaign, *options);
     if (options->trial) return run_one_trial(campaign, *options);
     if (!options->overrides.empty() || !options->trace.empty())
       throw std::invalid_argument("--set and --trace go with --trial");

@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
+#include "core/shipped_config.hpp"
 #include "core/trace_comparison.hpp"
 #include "pha/innovation_consistency.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 
 namespace handover::cli {
 namespace {

@@ -6,9 +6,9 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
+#include "core/shipped_config.hpp"
 #include "pha/scoring.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 
 namespace handover::cli {
 namespace {

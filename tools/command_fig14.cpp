@@ -3,9 +3,10 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
+#include "core/shipped_config.hpp"
+#include "plants/plant_factory.hpp"
 #include "properties/fig14.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 
 namespace handover::cli {
 namespace {

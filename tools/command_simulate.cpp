@@ -4,10 +4,11 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/shipped_config.hpp"
 #include "core/task.hpp"
+#include "plants/plant_factory.hpp"
 #include "properties/online_trial.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 
 namespace handover::cli {
 namespace {

@@ -12,8 +12,8 @@ policy: estimate-driven
 scenarios: [transfer, missed, stuck, slipped]
 parameters:
   object_mass_kg: {uniform: [0.55, 2.05]}
-  plant.wam2_mass_scale: {uniform: [0.8, 1.2], nominal: 1.0}
-  plant.bias_sigma_N: {uniform: [1.0, 3.0], nominal: 0.0}
+  plant_scale.impedance.wam2_mass_kg: {uniform: [0.8, 1.2], nominal: 1.0}
+  plant.unmodelled_effects.gravity_compensation_bias_sigma_N: {uniform: [1.0, 3.0], nominal: 0.0}
   fault.dropout_start_s: {uniform: [30.0, 50.0]}
   fault.dropout_duration_s: {probability: 0.2, value: {uniform: [0.2, 1.5]}, nominal: 0.0}
   fault.glitch_time_s: {uniform: [20.0, 58.0]}

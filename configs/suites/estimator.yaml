@@ -6,7 +6,8 @@ name: estimator
 description: >
   The MAP mode settles to the true grasp mode within 1.5 s of each true transition and stays
   there; it raises no false alarm lasting 1 s; the kept hypotheses capture at least 99 % of the
-  probability mass.
+  probability mass; the continuous estimate's NEES against the plant's true state stays within
+  its chi-square bounds.
 properties:
   - name: map_settles_to_empty
     formula: always[1.5,60] ((historically[0,1.5] (mode == empty)) implies map_mode == empty)
@@ -37,3 +38,10 @@ properties:
   - name: captured_mass
     formula: always[0,60] captured_mass >= 0.99
     description: The k kept mode trajectories carry at least 99 % of the posterior mass.
+  # The estimate against the plant's true state (plants that know it: endpoint, arm): NEES has
+  # 6 degrees of freedom per step; its mean over 5 s (50 steps, 300 degrees of freedom) lies
+  # in [χ²(300; 0.0005), χ²(300; 0.9995)] / 50 = [4.52, 7.75] with probability 0.999 for a
+  # consistent estimator. Not applicable to a recording without the true state.
+  - name: nees_consistent
+    formula: always[5,60] (nees_average >= 4.52 and nees_average <= 7.75)
+    description: The estimate's NEES, averaged over 5 s, stays inside its two-sided 99.9 % chi-square interval.

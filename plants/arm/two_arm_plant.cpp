@@ -6,6 +6,7 @@
 #include "core/random.hpp"
 #include "plants/arm/reachability.hpp"
 #include "plants/arm/two_arm_dynamics.hpp"
+#include "plants/true_state.hpp"
 
 namespace handover {
 namespace {
@@ -90,8 +91,11 @@ Eigen::Vector3d initial_object_position(const Task& task, const TwoArmDynamics& 
 TwoArmPlant::TwoArmPlant(TwoArmPlantConfig config) : config_(std::move(config)) {}
 
 std::vector<std::string> TwoArmPlant::extra_columns() const {
-  return {"q2_1",   "q2_2",   "q2_3",   "q2_4",   "tau2_1", "tau2_2",           "tau2_3",
-          "tau2_4", "tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"};
+  std::vector<std::string> names = {"q2_1",   "q2_2",   "q2_3",   "q2_4",   "tau2_1",
+                                    "tau2_2", "tau2_3", "tau2_4", "tau1_1", "tau1_2",
+                                    "tau1_3", "tau1_4", "internal_force_N", "object_z_m"};
+  names.insert(names.end(), true_state_columns().begin(), true_state_columns().end());
+  return names;
 }
 
 std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
@@ -229,6 +233,9 @@ PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) co
     for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(truth.torques_N_m[arm](j));
   out.extras.push_back(truth.internal_force_N);
   out.extras.push_back(truth.object_position_m.z());
+  append_true_state(truth.tool_position_m[1],
+                    wam2.position_jacobian(truth.joint_angles_rad[1]) * truth.joint_rates_rad_per_s[1],
+                    out.extras);
   return out;
 }
 

@@ -1,14 +1,12 @@
 #include "plants/arm/two_arm_plant_config.hpp"
 
-#include <filesystem>
+#include "core/text_file.hpp"
 
 namespace handover {
 namespace {
 
 std::string beside(const ConfigMap& map, const std::string& key) {
-  const std::filesystem::path name = map.text(key);
-  if (name.is_absolute()) return name.string();
-  return (std::filesystem::path(map.file()).parent_path() / name).string();
+  return path_beside(map.file(), map.text(key));
 }
 
 Wam4Parameters read_arm(const ConfigMap& arm) {

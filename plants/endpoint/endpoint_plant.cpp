@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/random.hpp"
+#include "plants/true_state.hpp"
 
 namespace handover {
 namespace {
@@ -131,6 +132,8 @@ EndpointPlantConfig EndpointPlantConfig::read(const ConfigMap& root) {
 
 EndpointPlant::EndpointPlant(EndpointPlantConfig config) : config_(std::move(config)) {}
 
+std::vector<std::string> EndpointPlant::extra_columns() const { return true_state_columns(); }
+
 Eigen::Vector3d EndpointPlant::equilibrium(GraspMode mode, const Eigen::Vector3d& setpoint1_m,
                                            const Eigen::Vector3d& setpoint2_m,
                                            double object_mass_kg,
@@ -210,6 +213,7 @@ PlantSample EndpointPlant::do_sample(PlantState& plant_state, const Task& task) 
   sample.setpoint2_m = task.wam2.sample(t).position_m;
   sample.command = task.command_at(s.time_s);
   sample.mode = s.ode.mode;
+  append_true_state(state.head<3>(), state.segment<3>(3), out.extras);
   return out;
 }
 

@@ -36,6 +36,8 @@ class EndpointPlant final : public Plant {
  public:
   explicit EndpointPlant(EndpointPlantConfig config);
   std::string name() const override { return "endpoint"; }
+  // WAM2's true endpoint state (plants/true_state.hpp).
+  std::vector<std::string> extra_columns() const override;
   const EndpointPlantConfig& config() const { return config_; }
 
   // Rest position of WAM2's endpoint in `mode` under constant set points, no friction: where the

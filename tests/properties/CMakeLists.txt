@@ -14,7 +14,7 @@ handover_test(test_properties_campaign
   SOURCES test_campaign_runner.cpp test_progress_reporter.cpp test_trial_log.cpp
   LIBRARIES handover::properties)
 handover_test(test_properties_shrink
-  SOURCES test_shrink.cpp
+  SOURCES test_falsification.cpp test_shrink.cpp
   LIBRARIES handover::properties)
 handover_test(test_fig14 SOURCES test_fig14.cpp LIBRARIES handover::properties LABEL slow)
 handover_test(test_properties_trial

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/random.hpp"
+#include "properties/property_suite.hpp"
 #include "support/temp_dir.hpp"
 
 namespace handover {
@@ -35,6 +37,65 @@ std::string error_for(const std::string& estimates_path) {
     return e.what();
   }
   return "no error";
+}
+
+// A 60 s run at 0.1 s whose estimate errors are drawn from N(0, P) times `scale` for a fixed
+// 2×2 block P per axis: NEES is scale² times a χ² with 6 degrees of freedom.
+Trace estimated_trace(double scale, bool with_truth) {
+  const double a = 4e-4, b = 1e-4, c = 1e-3;  // P = [a b; b c], positive definite
+  RandomStream noise(3, 0, RandomPurpose::sensor_noise);
+  Trace trace;
+  std::vector<std::vector<double>> columns(3 * 7 + 1);
+  for (int i = 0; i <= 600; ++i) {
+    TraceSample sample;
+    sample.time_s = 0.1 * i;
+    sample.mode = GraspMode::empty;
+    trace.samples.push_back(sample);
+    columns[0].push_back(0.0);  // map_mode_index
+    for (int axis = 0; axis < 3; ++axis) {
+      // e = L z with L the Cholesky factor of P.
+      const double z1 = noise.normal(0.0, 1.0), z2 = noise.normal(0.0, 1.0);
+      const double e_position = std::sqrt(a) * z1, e_velocity = b / std::sqrt(a) * z1 + std::sqrt(c - b * b / a) * z2;
+      const double truth = std::sin(0.1 * i + axis), true_velocity = std::cos(0.1 * i + axis);
+      const double values[7] = {truth + scale * e_position, true_velocity + scale * e_velocity, truth, true_velocity, a, b, c};
+      for (int k = 0; k < 7; ++k) columns[1 + 7 * axis + k].push_back(values[k]);
+    }
+  }
+  trace.add_extra_column("map_mode_index", columns[0]);
+  const std::string axes[3] = {"x", "y", "z"};
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string& s = axes[axis];
+    const std::string names[7] = {"est_" + s, "est_v" + s, "true_" + s, "true_v" + s, "cov_" + s + "_" + s,
+                                  "cov_" + s + "_v" + s, "cov_v" + s + "_v" + s};
+    for (int k = 0; k < 7; ++k)
+      if (with_truth || k < 2 || k > 3) trace.add_extra_column(names[k], columns[1 + 7 * axis + k]);
+  }
+  return trace;
+}
+
+Verdict nees_verdict(const Trace& trace) {
+  const PropertySuite suite = PropertySuite::load_file(std::string(HANDOVER_CONFIG_DIR) + "/suites/estimator.yaml");
+  for (const PropertyResult& r : check_suite(suite, make_run_signal_table(trace)).results)
+    if (r.name == "nees_consistent") return r.verdict;
+  ADD_FAILURE() << "no nees_consistent property";
+  return Verdict::not_applicable;
+}
+
+TEST(EstimateSignals, NeesIsChiSquareForErrorsDrawnFromTheCovariance) {
+  const SignalTable table = make_run_signal_table(estimated_trace(1.0, true));
+  const std::vector<double>& nees = table.numeric("nees");
+  double mean = 0.0;
+  for (double value : nees) mean += value / static_cast<double>(nees.size());
+  EXPECT_NEAR(mean, 6.0, 3.0 * std::sqrt(12.0 / 601.0));  // χ²(6): mean 6, variance 12
+  // The trailing 5 s mean at 60 s is the mean of the last 50 samples.
+  double last = 0.0;
+  for (size_t i = nees.size() - 50; i < nees.size(); ++i) last += nees[i] / 50.0;
+  EXPECT_NEAR(table.numeric("nees_average").back(), last, 1e-12);
+  EXPECT_EQ(nees_verdict(estimated_trace(1.0, true)), Verdict::holds);
+  EXPECT_EQ(nees_verdict(estimated_trace(2.0, true)), Verdict::fails);  // overconfident
+  EXPECT_EQ(nees_verdict(estimated_trace(0.5, true)), Verdict::fails);  // too cautious
+  // Without the true state (a recording from the hardware) the property is not applicable.
+  EXPECT_EQ(nees_verdict(estimated_trace(1.0, false)), Verdict::not_applicable);
 }
 
 TEST(EstimateSignals, TrackingErrorIsTheDistanceToTheSetPoint) {

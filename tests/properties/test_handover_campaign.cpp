@@ -2,11 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
+#include "support/input_error.hpp"
 #include "support/temp_dir.hpp"
 
 namespace handover {
 namespace {
+
+using testing::input_error_message;
 
 const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
@@ -64,6 +68,41 @@ TEST(HandoverCampaign, ALargeGlitchFailsAndShrinksToASmallerOne) {
   EXPECT_NE(found->reproduce.find("--trial " + std::to_string(found->trial)), std::string::npos);
 }
 
+// Boolean failures all have robustness −∞: the trial nearest the nominal case is the worst.
+TEST(HandoverCampaign, TiedFailuresRankByDistanceFromNominal) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(config_from(dir, campaign_text()));
+  auto failing = [](uint64_t index, double glitch_m) {
+    TrialOutcome outcome;
+    outcome.verdicts = {{"task.safe", false}};
+    outcome.details = {{"scenario", "transfer"},
+                       {"parameters", TrialParameters{{"object_mass_kg", 2.05}, {"fault.glitch_magnitude_m", glitch_m}}},
+                       {"robustness", nlohmann::json::object()}};
+    return TrialRecord{index, outcome, 0.0};
+  };
+  const auto found = worst_counterexample(campaign, {failing(0, 0.4), failing(1, 0.31), failing(2, 0.35)}, false);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->trial, 1u);
+  EXPECT_FALSE(found->robustness.has_value());
+}
+
+// The glitch's size is the only parameter drawn over a range; the bound's margin is smallest
+// at the largest glitch, 0.4 m: 0.1 m less the glitch and the sag.
+TEST(HandoverCampaign, FalsificationFindsTheLargestGlitch) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(config_from(dir, campaign_text()));
+  FalsificationOptions options;
+  options.samples = 4;
+  options.max_evaluations = 16;
+  const CampaignFalsification found = falsify(campaign, "z.z_near_setpoint", 0, options);
+  EXPECT_EQ(found.varied, std::vector<std::string>{"fault.glitch_magnitude_m"});
+  EXPECT_NEAR(found.parameters.at("fault.glitch_magnitude_m"), 0.4, 0.01);
+  EXPECT_NEAR(found.robustness, 0.1 - 0.4 - 0.04, 0.02);
+  EXPECT_LE(found.evaluations, 16u);  // converged at the bound before the budget
+  EXPECT_NE(found.reproduce.find("--set fault.glitch_magnitude_m="), std::string::npos);
+  EXPECT_THROW(falsify(campaign, "z.no_such_property", 0, options), std::invalid_argument);
+}
+
 TEST(HandoverCampaign, RejectsBadCampaignFiles) {
   testing::TempDir dir;
   EXPECT_THROW(config_from(dir, campaign_text("target_half_width: 0.1\n")), InputError);  // two sizes
@@ -79,6 +118,72 @@ TEST(HandoverCampaign, RejectsBadCampaignFiles) {
         << e.what();
   }
   EXPECT_THROW(HandoverCampaign(config_from(dir, campaign_text() + "plant: bullet\n")), InputError);
+}
+
+std::string with_parameter(const std::string& line) {
+  std::string text = campaign_text();
+  text.replace(text.find("parameters:\n"), 12, "parameters:\n  " + line + "\n");
+  return text;
+}
+
+TEST(HandoverCampaign, PlantParametersMustNameNumbersThePlantAccepts) {
+  testing::TempDir dir;
+  const std::string unknown =
+      input_error_message([&] { config_from(dir, with_parameter("plant.unmodelled_effects.friction: 1.0")); });
+  EXPECT_NE(unknown.find("field 'parameters.plant.unmodelled_effects.friction': the endpoint plant rejects "
+                         "plant.unmodelled_effects.friction = 1: "),
+            std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("no number here to set; the numbers of this file: impedance.wam1_mass_kg"),
+            std::string::npos) << unknown;
+  const std::string negative = input_error_message(
+      [&] { config_from(dir, with_parameter("plant.unmodelled_effects.coulomb_friction_N: {uniform: [-1, 1]}")); });
+  EXPECT_NE(negative.find("rejects plant.unmodelled_effects.coulomb_friction_N = -1: "), std::string::npos)
+      << negative;
+  EXPECT_NE(negative.find("outside the allowed range [0, inf)"), std::string::npos) << negative;
+}
+
+// Encoder noise scaled by s: with one seed the noise draws are the same numbers times s, and
+// before the executive's decision (46 s) nothing else depends on them.
+TEST(HandoverCampaign, TheNoiseLevelScalesTheEncoderNoise) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(
+      config_from(dir, with_parameter("plant_scale.encoder_noise: {uniform: [0.5, 3.0]}")));
+  auto positions = [&](double scale) {
+    TrialParameters p = campaign.draw_parameters(1);
+    p["plant_scale.encoder_noise"] = scale;
+    p["fault.glitch_magnitude_m"] = 0.0;
+    return campaign.run(1, p).run.trace;
+  };
+  const Trace quiet = positions(0.0), nominal = positions(1.0), loud = positions(3.0);
+  double sum_squares = 0.0;
+  size_t count = 0;
+  for (size_t row = 0; row < 400; ++row) {
+    const Eigen::Vector3d noise = nominal.samples[row].position_m - quiet.samples[row].position_m;
+    const Eigen::Vector3d tripled = loud.samples[row].position_m - quiet.samples[row].position_m;
+    EXPECT_LE((tripled - 3.0 * noise).norm(), 1e-12) << row;
+    sum_squares += noise.squaredNorm();
+    count += 3;
+  }
+  // σ = 1 mm in configs/plant_endpoint.yaml; 1200 draws give it within a few per cent.
+  EXPECT_NEAR(std::sqrt(sum_squares / count), 0.001, 0.0001);
+}
+
+// The same campaign on the two-arm plant, with one of its own numbers drawn per trial.
+TEST(HandoverCampaign, RunsOnTheArmPlant) {
+  testing::TempDir dir;
+  std::string text = with_parameter("plant_scale.effects.encoder_offset_sigma_rad: {uniform: [0.5, 1.5], nominal: 1.0}");
+  text.replace(text.find("plant_config: "), 14, "plant: arm\nplant_config: ");
+  text.replace(text.find("plant_endpoint.yaml"), 19, "plant_arm.yaml");
+  text.replace(text.find("/task.yaml"), 10, "/task_arm.yaml");
+  text.replace(text.find("scenarios: [transfer]"), 21, "scenarios: [transfer, stuck]");
+  text.replace(text.find("{uniform: [0.3, 0.4], nominal: 0.0}"), 35, "0.0");  // no glitch
+  const HandoverCampaign campaign(config_from(dir, text));
+  const HandoverTrial transfer = campaign.run(0, campaign.draw_parameters(0));
+  EXPECT_EQ(transfer.outcome.details["task_outcome"], "delivered");
+  EXPECT_TRUE(transfer.outcome.verdicts.at("z.z_near_setpoint"));
+  EXPECT_GE(transfer.run.trace.extra_column("internal_force_N"), 0);  // the arm plant's columns
+  const HandoverTrial stuck = campaign.run(1, campaign.draw_parameters(1));
+  EXPECT_EQ(stuck.outcome.details["task_outcome"], "aborted-safely");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "pha/kbest.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "properties/estimate_signals.hpp"
 
 namespace handover {
 namespace {
@@ -68,6 +69,62 @@ TEST_F(OnlineTrialTest, AbortedStuckRunReleasesAndBacksAway) {
   EXPECT_EQ(last.mode, GraspMode::empty);  // WAM2 let go
   EXPECT_NEAR((last.setpoint2_m - Eigen::Vector3d(0.65, 0.0, 0.40)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((last.setpoint1_m - Eigen::Vector3d(0.35, 0.0, 0.45)).norm(), 0.0, 1e-12);
+}
+
+// The first sample at which WAM2's true mode differs from the run's first.
+double first_mode_change_s(const Trace& trace) {
+  for (const TraceSample& s : trace.samples)
+    if (s.mode != trace.samples.front().mode) return s.time_s;
+  return -1.0;
+}
+
+TEST_F(OnlineTrialTest, ADelayedCommandActsLaterButIsRecordedWhenGiven) {
+  Task task = tasks.task("transfer");
+  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  auto with_delay = [&](double delay_s) {
+    OnlineTrialOptions options;
+    options.command_delay_s = delay_s;
+    return run_online_trial(plant, 0.1, task, model, {2.05, 17, 3}, options);
+  };
+  const OnlineTrial on_time = with_delay(0.0), late = with_delay(0.7);
+  // The grasp's outcome falls at the same instant of its window, 0.7 s later: 7 samples.
+  ASSERT_GT(first_mode_change_s(on_time.trace), 0.0);
+  EXPECT_NEAR(first_mode_change_s(late.trace) - first_mode_change_s(on_time.trace), 0.7, 1e-9);
+  // The commands in the trace are those the estimator was told of, at their scripted times.
+  for (size_t row = 0; row < 400; ++row)
+    EXPECT_EQ(late.trace.samples[row].command, on_time.trace.samples[row].command) << row;
+}
+
+// The recorded truth is the plant's state without encoder offset or noise, and the recorded
+// covariance is the estimator's: NEES from them grows ninefold when the encoders are three times
+// noisier than the model believes.
+TEST_F(OnlineTrialTest, RecordsTheTrueStateAndTheCovarianceForNees) {
+  EndpointPlantConfig quiet = plant.config();
+  quiet.effects.encoder_offset_sigma_m = 0.0;
+  quiet.noise = {0.0, 0.0};
+  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  auto run_on = [&](const EndpointPlantConfig& config) {
+    return run_online_trial(EndpointPlant(config), 0.1, tasks.task("transfer"), model, {2.05, 17, 0}, {});
+  };
+  const OnlineTrial exact = run_on(quiet);
+  const int true_z = exact.trace.extra_column("true_z"), true_vx = exact.trace.extra_column("true_vx");
+  ASSERT_GE(true_z, 0);
+  for (size_t row = 0; row < exact.trace.samples.size(); row += 50) {
+    EXPECT_EQ(exact.trace.extra(row, true_z), exact.trace.samples[row].position_m.z());
+    EXPECT_EQ(exact.trace.extra(row, true_vx), exact.trace.samples[row].velocity_m_per_s.x());
+  }
+  EndpointPlantConfig model_noise = plant.config(), noisy = plant.config();
+  model_noise.noise = {0.006, 0.02};  // configs/pha_model.yaml's observation noise
+  noisy.noise = {0.018, 0.06};
+  auto mean_nees = [&](const EndpointPlantConfig& config) {
+    const std::vector<double>& nees = make_run_signal_table(run_on(config).trace).numeric("nees");
+    double mean = 0.0;
+    for (double value : nees) mean += value / static_cast<double>(nees.size());
+    return mean;
+  };
+  const double believed = mean_nees(model_noise), three_times = mean_nees(noisy);
+  EXPECT_GT(three_times, 5.0 * believed);
+  EXPECT_LT(three_times, 12.0 * believed);
 }
 
 TEST_F(OnlineTrialTest, RejectsAPlantThatSamplesAtAnotherRate) {

@@ -1,0 +1,12 @@
+#include "core/shipped_config.hpp"
+
+#include <cstdlib>
+
+namespace handover {
+
+std::string shipped_config(const std::string& file_name) {
+  const char* directory = std::getenv("HANDOVER_CONFIG_DIR");
+  return std::string(directory ? directory : HANDOVER_CONFIG_DIR) + "/" + file_name;
+}
+
+}  // namespace handover

@@ -1,0 +1,53 @@
+#include "plants/plant_factory.hpp"
+
+#include <stdexcept>
+
+#include "core/shipped_config.hpp"
+#include "core/text_file.hpp"
+#include "plants/arm/two_arm_plant.hpp"
+#include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/replay/trace_plant.hpp"
+
+namespace handover {
+namespace {
+
+template <class PlantType, class ConfigType>
+PlantChoice build(const ConfigMap& root) {
+  ConfigType config = ConfigType::read(root);
+  const double period = config.sample_period_s;
+  return {std::make_unique<PlantType>(std::move(config)), period};
+}
+
+}  // namespace
+
+PlantFactory::PlantFactory(std::string name, const std::string& config_path) : name_(std::move(name)) {
+  if (name_ == "replay") {  // the "config" of a replay is the recorded trace itself
+    if (config_path.empty())
+      throw std::invalid_argument("the replay plant needs a trace: give it as the plant's config file");
+    config_path_ = config_path;
+    return;
+  }
+  if (name_ != "endpoint" && name_ != "arm")
+    throw std::invalid_argument("unknown plant '" + name_ + "'; known: endpoint, arm, replay");
+  config_path_ = config_path.empty() ? shipped_config("plant_" + name_ + ".yaml") : config_path;
+  config_text_ = read_text_file(config_path_);
+}
+
+PlantChoice PlantFactory::make(const std::vector<NumberOverride>& overrides) const {
+  if (name_ == "replay") {
+    if (!overrides.empty())
+      throw std::invalid_argument("the replay plant replays a recording: it has no parameters to change");
+    auto plant = std::make_unique<TracePlant>(TracePlant::load(config_path_));
+    const double period = plant->sample_period_s();
+    return {std::move(plant), period};
+  }
+  const ConfigMap root = ConfigMap::load_text(override_numbers(config_text_, config_path_, overrides), config_path_);
+  if (name_ == "arm") return build<TwoArmPlant, TwoArmPlantConfig>(root);
+  return build<EndpointPlant, EndpointPlantConfig>(root);
+}
+
+PlantChoice make_plant(const std::string& name, const std::string& config_path) {
+  return PlantFactory(name, config_path).make();
+}
+
+}  // namespace handover
