@@ -20,6 +20,8 @@ parameters:
   fault.dropout_duration_s: {probability: 0.2, value: {uniform: [0.2, 1.5]}, nominal: 0.0}
   fault.glitch_time_s: {uniform: [20.0, 58.0]}
   fault.glitch_magnitude_m: {probability: 0.2, value: {uniform: [0.01, 0.05]}, nominal: 0.0}
+  fault.command_delay_s: {probability: 0.2, value: {uniform: [0.1, 0.5]}, nominal: 0.0}  # hands act late
+  plant_scale.encoder_noise: {uniform: [1.0, 2.0], nominal: 1.0}   # noisier encoders than configured
 suites: [../suites/estimator.yaml, ../suites/controller.yaml, ../suites/task.yaml]
 trials: 200
 confidence: 0.95

@@ -168,6 +168,23 @@ TEST(HandoverCampaign, TheNoiseLevelScalesTheEncoderNoise) {
   EXPECT_NEAR(std::sqrt(sum_squares / count), 0.001, 0.0001);
 }
 
+// fault.command_delay_s: the plant's grasp changes that much later, the recorded command not.
+TEST(HandoverCampaign, TheCommandDelayIsACampaignParameter) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(
+      config_from(dir, with_parameter("fault.command_delay_s: {uniform: [0.2, 0.5], nominal: 0.0}")));
+  TrialParameters p = campaign.draw_parameters(0);
+  ASSERT_GE(p.at("fault.command_delay_s"), 0.2);
+  auto first_change_s = [&](double delay_s) {
+    p["fault.command_delay_s"] = delay_s;
+    const Trace trace = campaign.run(0, p).run.trace;
+    for (const TraceSample& s : trace.samples)
+      if (s.mode != trace.samples.front().mode) return s.time_s;
+    return -1.0;
+  };
+  EXPECT_NEAR(first_change_s(0.3) - first_change_s(0.0), 0.3, 1e-9);
+}
+
 // The same campaign on the two-arm plant, with one of its own numbers drawn per trial.
 TEST(HandoverCampaign, RunsOnTheArmPlant) {
   testing::TempDir dir;
