@@ -18,6 +18,8 @@ sed 's/wam2_stiffness_N_per_m: \[500, 500, 500\]/wam2_stiffness_N_per_m: [500, -
   "$configs/pha_model.yaml" > negative_gain.yaml
 sed 's/^command_window_steps: 10/command_window_steps: 0/' "$configs/pha_model.yaml" > no_window.yaml
 printf 'name: s\nproperties:\n  - {name: p, formula: "always[5,1] x > 0"}\n' > empty_window.yaml
+sed -e "s|\.\./|$configs/|g" -e 's/plant.unmodelled_effects.coulomb_friction_N:/plant.unmodelled_effects.friction_N:/' \
+  "$configs/campaigns/default.yaml" > bad_plant_parameter.yaml
 mkdir a_directory
 
 failures=0
@@ -63,6 +65,8 @@ expect_failure "directory '/nonexistent' does not exist" \
   "$cli" estimate "$trace" -o out.csv --summary /nonexistent/out.json
 expect_failure "unknown scenario 'dropped'" "$cli" simulate --scenario dropped -o out.csv
 expect_failure "unknown plant 'bullet'" "$cli" simulate --plant bullet -o out.csv
+expect_failure "field 'parameters.plant.unmodelled_effects.friction_N': the endpoint plant rejects" \
+  "$cli" campaign bad_plant_parameter.yaml -o out.campaign
 expect_failure "empty_window.yaml:3: field 'properties[0].formula'" \
   "$cli" check empty_window.yaml "$trace" --json out.json
 
