@@ -10,9 +10,21 @@ namespace {
 constexpr const char* kPhaseColumn = "executive_phase";
 constexpr const char* kRecordedPrefix = "recorded_";
 
+// The (position, velocity) state index pairs whose 2×2 covariance block is recorded: each state s
+// whose velocity vs is a state too.
+std::vector<std::pair<size_t, size_t>> covariance_blocks(const PhaModel& model) {
+  const std::vector<std::string>& states = model.state_names;
+  std::vector<std::pair<size_t, size_t>> blocks;
+  for (size_t p = 0; p < states.size(); ++p) {
+    const auto v = std::find(states.begin(), states.end(), "v" + states[p]);
+    if (v != states.end()) blocks.emplace_back(p, static_cast<size_t>(v - states.begin()));
+  }
+  return blocks;
+}
+
 // Appends the estimator's per-step output as extra columns, named by online_trial_columns().
 void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector<EstimateRow>& rows,
-                          const std::vector<double>& phases) {
+                          const std::vector<Eigen::MatrixXd>& covariances, const std::vector<double>& phases) {
   const std::vector<std::string> names = online_trial_columns(model);
   auto name = names.begin();
   auto add = [&](auto value_of) {
@@ -24,11 +36,23 @@ void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector
   for (int m = 0; m < model.mode_count(); ++m) add([m](const EstimateRow& r) { return r.mode_probabilities[m]; });
   for (int i = 0; i < model.state_size(); ++i) add([i](const EstimateRow& r) { return r.state_mean[i]; });
   add([](const EstimateRow& r) { return r.captured_mass; });
+  auto add_entry = [&](size_t i, size_t j) {
+    std::vector<double> values;
+    for (const Eigen::MatrixXd& covariance : covariances) values.push_back(covariance(i, j));
+    trace.add_extra_column(*name++, values);
+  };
+  for (const auto& [p, v] : covariance_blocks(model)) add_entry(p, p), add_entry(p, v), add_entry(v, v);
   trace.add_extra_column(*name, phases);
 }
 
 bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// The task as a plant whose hands act `delay_s` late carries it out.
+void delay_commands(const Task& believed, double delay_s, Task& acted) {
+  acted = believed;
+  for (CommandWindow& window : acted.commands) window.start_s += delay_s;
 }
 
 }  // namespace
@@ -59,6 +83,10 @@ std::vector<std::string> online_trial_columns(const PhaModel& model) {
   for (const std::string& mode : model.modes) names.push_back("p_" + mode);
   for (const std::string& state : model.state_names) names.push_back("est_" + state);
   names.push_back("captured_mass");
+  const std::vector<std::string>& states = model.state_names;
+  for (const auto& [p, v] : covariance_blocks(model))
+    for (const auto& [i, j] : {std::pair{p, p}, std::pair{p, v}, std::pair{v, v}})
+      names.push_back("cov_" + states[i] + "_" + states[j]);
   names.push_back(kPhaseColumn);
   return names;
 }
@@ -85,7 +113,11 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   Task task = scripted;
   TaskExecutive executive(scripted, period);
   auto estimator = make_estimator(options.estimator, discrete, options.estimator_options);
-  auto state = plant.start(task, conditions);
+  const bool delayed = options.command_delay_s > 0.0;
+  Task acted;  // what the plant carries out when its commands are delayed
+  if (delayed) delay_commands(task, options.command_delay_s, acted);
+  const Task& plant_task = delayed ? acted : task;
+  auto state = plant.start(plant_task, conditions);
 
   OnlineTrial trial;
   Trace& trace = trial.trace;
@@ -94,6 +126,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   trial.renamed_plant_columns = columns.renamed;
   trial.dropped_plant_columns = columns.dropped;
   std::vector<double> phases;
+  std::vector<Eigen::MatrixXd> covariances;
   const SensorFaults& faults = options.sensor_faults;
   auto record = [&](PlantSample&& sample) {
     TraceSample& s = sample.sample;
@@ -105,17 +138,20 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     }
     if (faults.glitch_magnitude_m != 0.0 && std::abs(t - faults.glitch_time_s) < 0.5 * period)
       s.position_m.z() -= faults.glitch_magnitude_m;
+    if (delayed) s.command = task.command_at(t);
     trace.samples.push_back(s);
     for (size_t c : columns.kept) trace.extra_values.push_back(sample.extras[c]);
   };
   auto after_estimate = [&](double time_s) {
     const EstimateStep& e = estimator->estimate();
     trial.estimates.push_back({time_s, e.map_mode, e.mode_probabilities, e.state_mean, e.captured_mass});
+    covariances.push_back(e.state_covariance);
     executive.update(time_s, e, task);
+    if (delayed) delay_commands(task, options.command_delay_s, acted);  // the plan may have changed
     phases.push_back(static_cast<double>(executive.phase()));
   };
   // Columns are resolved once on the first sample, then read at each new row.
-  record(plant.sample(*state, task));
+  record(plant.sample(*state, plant_task));
   std::vector<TraceColumn> inputs, observations;
   for (const std::string& name : model.input_columns) inputs.emplace_back(trace, name, "the plant's trace");
   for (const std::string& name : model.observation_columns)
@@ -130,7 +166,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
 
   const long steps = std::lround(std::floor(task.duration_s / period + 1e-9));
   for (long k = 1; k <= steps; ++k) {
-    record(plant.advance(*state, task, k * period));
+    record(plant.advance(*state, plant_task, k * period));
     const TraceSample& previous = trace.samples[k - 1];
     const int command = previous.command
                             ? model.command_index(std::string(to_string(*previous.command)))
@@ -141,7 +177,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     estimator->step(command, 0.5 * (u_before + u_now), y);
     after_estimate(trace.samples[k].time_s);
   }
-  add_estimate_columns(trace, model, trial.estimates, phases);
+  add_estimate_columns(trace, model, trial.estimates, covariances, phases);
   if (trace.has_true_mode()) trial.outcome = classify_outcome(trace);
   trial.decided_at_s = executive.decided_at_s();
   return trial;

@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/shipped_config.hpp"
 #include "core/trace_alignment.hpp"
 #include "core/trace_comparison.hpp"
 #include "pha/innovation_consistency.hpp"
 #include "tools/commands.hpp"
-#include "tools/config_paths.hpp"
 #include "tools/plot_script.hpp"
 
 namespace handover::cli {

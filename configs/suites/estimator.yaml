@@ -6,7 +6,8 @@ name: estimator
 description: >
   The MAP mode settles to the true grasp mode within 1.5 s of each true transition and stays
   there; it raises no false alarm lasting 1 s; the kept hypotheses capture at least 99 % of the
-  probability mass.
+  probability mass; the continuous estimate's NEES against the plant's true state stays below
+  its upper chi-square bound (the estimate is not overconfident).
 properties:
   - name: map_settles_to_empty
     formula: always[1.5,60] ((historically[0,1.5] (mode == empty)) implies map_mode == empty)
@@ -37,3 +38,12 @@ properties:
   - name: captured_mass
     formula: always[0,60] captured_mass >= 0.99
     description: The k kept mode trajectories carry at least 99 % of the posterior mass.
+  # The estimate against the plant's true state (plants that know it: endpoint, arm). NEES has
+  # 6 degrees of freedom per step; its 5 s mean (50 steps) stays below χ²(300; 0.9995) / 50 =
+  # 7.75 with probability 0.999 per window for a consistent estimator (treating the 50 steps as
+  # independent, which they are not: the bound is approximate). Only the overconfident side is
+  # required here: a cautious estimator is inefficient, an overconfident one is unsafe. The
+  # two-sided test is configs/suites/consistency.yaml. Not applicable without the true state.
+  - name: nees_not_overconfident
+    formula: always[5,60] nees_average <= 7.75
+    description: The estimate's NEES, averaged over 5 s, stays below the upper bound of its 99.9 % chi-square interval.

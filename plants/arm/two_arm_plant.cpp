@@ -7,6 +7,7 @@
 #include "plants/arm/reachability.hpp"
 #include "plants/arm/two_arm_dynamics.hpp"
 #include "plants/wam_driver/wam_recording.hpp"
+#include "plants/true_state.hpp"
 
 namespace handover {
 namespace {
@@ -88,6 +89,7 @@ TwoArmPlant::TwoArmPlant(TwoArmPlantConfig config) : config_(std::move(config)) 
 std::vector<std::string> TwoArmPlant::extra_columns() const {
   std::vector<std::string> columns = wam2_reading_columns();
   columns.insert(columns.end(), {"tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"});
+  columns.insert(columns.end(), true_state_columns().begin(), true_state_columns().end());
   return columns;
 }
 
@@ -214,6 +216,9 @@ PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) co
   for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(truth.torques_N_m[0](j));
   out.extras.push_back(truth.internal_force_N);
   out.extras.push_back(truth.object_position_m.z());
+  append_true_state(truth.tool_position_m[1],
+                    s.dynamics.arm(1).position_jacobian(truth.joint_angles_rad[1]) * truth.joint_rates_rad_per_s[1],
+                    out.extras);
   return out;
 }
 

@@ -1,13 +1,11 @@
 #include "plants/arm/two_arm_plant_config.hpp"
 
-#include <filesystem>
+#include "core/text_file.hpp"
 
 namespace handover {
 
 std::string file_beside(const ConfigMap& config, const std::string& key) {
-  const std::filesystem::path name = config.text(key);
-  if (name.is_absolute()) return name.string();
-  return (std::filesystem::path(config.file()).parent_path() / name).string();
+  return path_beside(config.file(), config.text(key));
 }
 
 Wam4Parameters read_arm_entry(const ConfigMap& arm) {
