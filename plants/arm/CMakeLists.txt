@@ -1,4 +1,4 @@
-# The WAM4 arm: parameters, kinematics and dynamics (orocos-kdl), impedance control, planner check.
+# The WAM4 arm: parameters, kinematics and dynamics, impedance control, planner check.
 target_sources(handover_plants PRIVATE
   arm_model.cpp
   grasp_attachments.cpp

@@ -126,20 +126,26 @@ double TwoArmDynamics::force_weight(const std::array<double, 2>& grip, int arm, 
 }
 
 void TwoArmDynamics::derivative(double time_s, const double* state, double* derivative) const {
-  const std::array<HandMotion, 2> hands = {hand_motion(0, state), hand_motion(1, state)};
+  std::array<ArmDynamicsTerms, 2> terms;
+  std::array<HandMotion, 2> hands;
+  for (int arm = 0; arm < 2; ++arm) {
+    terms[arm] = arms_[arm].dynamics(angles(state, arm), rates(state, arm));
+    if (holds(arm))
+      hands[arm] = {terms[arm].tool_position_m, terms[arm].position_jacobian * rates(state, arm),
+                    terms[arm].position_jacobian};
+  }
   const std::array<double, 2> grip = grips(time_s);
   const std::array<Eigen::Vector3d, 2> forces = grasp_forces(hands, grip, state);
 
   for (int arm = 0; arm < 2; ++arm) {
-    const JointVector q = angles(state, arm), q_rate = rates(state, arm);
-    const ArmModel& model = arms_[arm];
+    const JointVector q_rate = rates(state, arm);
     JointTorques net =
-        torques_N_m[arm] - model.bias_torques(q, q_rate) - friction_torques(arm, q_rate);
+        torques_N_m[arm] - terms[arm].bias_torques_N_m - friction_torques(arm, q_rate);
     // The object pulls the hand back with the reaction of the grasp force, through Jᵀ.
     if (holds(arm)) net -= hands[arm].jacobian.transpose() * forces[arm];
     Eigen::Map<JointVector>(derivative + kArmOffset[arm]) = q_rate;
     Eigen::Map<JointVector>(derivative + kArmOffset[arm] + kArmJointCount) =
-        model.mass_matrix(q).llt().solve(net);
+        terms[arm].mass_matrix.llt().solve(net);
   }
 
   Eigen::Map<Eigen::Vector3d> position_rate(derivative + kObjectPosition);

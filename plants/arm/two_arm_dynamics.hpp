@@ -23,8 +23,7 @@ inline constexpr int kSize = 22;
 
 class TwoArmDynamics final : public OdeSystem {
  public:
-  // The models are the plant's own (true masses); each trial owns its copies, since ArmModel
-  // keeps solver scratch space.
+  // The models are the plant's own (true masses).
   TwoArmDynamics(std::array<ArmModel, 2> arms, const TwoArmPlantConfig& config,
                  double object_mass_kg);
 

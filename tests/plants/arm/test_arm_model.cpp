@@ -6,7 +6,9 @@
 #include <numbers>
 #include <vector>
 
+#include "core/random.hpp"
 #include "plants/arm/arm_model.hpp"
+#include "support/kdl_arm.hpp"
 
 namespace handover {
 namespace {
@@ -277,6 +279,69 @@ TEST(ArmModel, UnforcedArmConservesEnergy) {
   EXPECT_GT(state.tail<4>().norm(), 1.0);  // it really swung
   EXPECT_LT(std::abs(energy_J(state) - start_J), 1e-6 * std::abs(start_J))
       << "start " << start_J << " J, end " << energy_J(state) << " J";
+}
+
+double largest_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+// The arms as configured, their controllers' mass-scaled models, one without a payload, and one
+// with a twisted tool plate and an off-axis payload (exercising the payload's merge into link 4).
+std::vector<Wam4Parameters> reference_arms() {
+  const Wam4Parameters wam1 = load_wam4_parameters(kConfigDir + "/arm_wam1.yaml");
+  const Wam4Parameters wam2 = load_wam4_parameters(kConfigDir + "/arm_wam2.yaml");
+  Wam4Parameters bare = wam2;
+  bare.payload = MassProperties{};
+  Wam4Parameters twisted = wam1;
+  twisted.tool = DhRow{0.7, 0.03, 0.36};
+  twisted.payload.center_of_mass_m = Eigen::Vector3d(0.02, -0.05, 0.08);
+  twisted.payload.inertia_about_center_of_mass_kg_m2(0, 1) = 0.0003;
+  twisted.payload.inertia_about_center_of_mass_kg_m2(1, 0) = 0.0003;
+  return {wam1, wam2, with_scaled_masses(wam1, 1.03), bare, twisted};
+}
+
+TEST(ArmModel, MatchesOrocosKdlToRoundOff) {
+  RandomStream random(2026, 0, RandomPurpose::plant_parameters);
+  for (const Wam4Parameters& parameters : reference_arms()) {
+    const ArmModel model(parameters);
+    testing::KdlArm kdl(parameters);
+    std::vector<JointVector> poses = kPoses;
+    for (int k = 0; k < 20; ++k) {
+      JointVector q;
+      for (int j = 0; j < kArmJointCount; ++j)
+        q(j) = random.uniform(parameters.joints[j].lower_limit_rad,
+                              parameters.joints[j].upper_limit_rad);
+      poses.push_back(q);
+    }
+    for (const JointVector& q : poses) {
+      JointVector rates;
+      for (int j = 0; j < kArmJointCount; ++j) rates(j) = random.uniform(-2.0, 2.0);
+      const Eigen::Isometry3d tool = kdl.tool_pose(q);
+      const ArmDynamicsTerms terms = model.dynamics(q, rates);
+      const std::string where = parameters.name + " at q = " +
+                                std::to_string(q(0)) + ", " + std::to_string(q(1)) + ", " +
+                                std::to_string(q(2)) + ", " + std::to_string(q(3));
+      EXPECT_LT(largest_difference(model.tool_position_m(q), tool.translation()), 1e-12) << where;
+      EXPECT_LT(largest_difference(model.tool_orientation(q).toRotationMatrix(), tool.linear()),
+                1e-12)
+          << where;
+      EXPECT_LT(largest_difference(model.position_jacobian(q), kdl.position_jacobian(q)), 1e-12)
+          << where;
+      EXPECT_LT(largest_difference(model.mass_matrix(q), kdl.mass_matrix(q)), 1e-10) << where;
+      EXPECT_LT(largest_difference(model.coriolis_torques(q, rates), kdl.coriolis_torques(q, rates)),
+                1e-10)
+          << where;
+      EXPECT_LT(largest_difference(model.gravity_torques(q), kdl.gravity_torques(q)), 1e-10)
+          << where;
+      EXPECT_LT(largest_difference(model.bias_torques(q, rates), kdl.bias_torques(q, rates)), 1e-10)
+          << where;
+      // The one-pass terms are the same numbers as the separate queries.
+      EXPECT_EQ(terms.tool_position_m, model.tool_position_m(q)) << where;
+      EXPECT_EQ(terms.position_jacobian, model.position_jacobian(q)) << where;
+      EXPECT_EQ(terms.mass_matrix, model.mass_matrix(q)) << where;
+      EXPECT_EQ(terms.bias_torques_N_m, model.bias_torques(q, rates)) << where;
+    }
+  }
 }
 
 TEST(ArmModel, CopiesComputeIndependently) {
