@@ -181,9 +181,14 @@ class ShippedArmTask : public ::testing::TestWithParam<std::string> {
   const TaskConfig tasks = TaskConfig::load(kConfigDir + "/task_arm.yaml");
 };
 
+// Whether a sample saturates WAM1's J2 (index 1), the only joint the tug in "stuck" saturates.
+bool wam1_shoulder_saturated(const TwoArmPlantConfig& config, const TwoArmSnapshot& s) {
+  return std::abs(s.torques_N_m[0](1)) >= 0.999 * config.wam1.joints[1].torque_limit_N_m;
+}
+
 // The whole 60 s task with the heaviest object and every plant effect on: within joint limits,
 // no torque saturated (but see "stuck"), both tools within 7 cm of their set points (4 cm sag at
-// 500 N/m, plus up to 5 cm while the arms pull apart in mode both in "stuck").
+// 500 N/m, plus up to 6.5 cm while WAM2 drags WAM1 in "stuck").
 TEST_P(ShippedArmTask, FullRunStaysInsideLimitsAndTracks) {
   const TwoArmPlant plant(shipped_config());
   const Task task = tasks.task(GetParam());
@@ -203,12 +208,45 @@ TEST_P(ShippedArmTask, FullRunStaysInsideLimitsAndTracks) {
     }
   }
   EXPECT_LT(worst_tracking_m, 0.07);
-  // In "stuck" WAM2 pulls 10 cm away from WAM1 from 38 s, then lets go, leaving WAM1 pulled out
-  // with the whole weight: its J2 saturates. Physics of a tug of war, not a fault.
-  const double until_s = GetParam() == "stuck" ? 38.0 : task.duration_s + 1.0;
-  EXPECT_LT(largest_torque_fraction(config, result, until_s), 0.999);
-  std::printf("worst tracking error %.1f mm, largest torque %.0f %% of its limit\n",
-              worst_tracking_m * 1e3, 100 * largest_torque_fraction(config, result, until_s));
+  // In "stuck" WAM1 keeps its grip and WAM2's 10 cm pull-away (38–46 s, MODEL.md step 6) is a
+  // tug of war: K_P2 pulls through the grasp springs with up to 22 N along +x on WAM1's hand,
+  // 0.33 m above WAM1's J2 axis, adding 7 N·m to the 13 N·m J2 already spends holding its arm
+  // and half the object: more than its 20 N·m. J2 saturates from about 43 s and WAM1 is dragged
+  // 6 cm off its set point; when WAM2 lets go (about 47 s), WAM1, still out there, takes the
+  // whole weight while it springs back, and J2 stays saturated for another 0.6 s. Everywhere
+  // else every joint stays below its limit.
+  const bool stuck = GetParam() == "stuck";
+  double released_s = 0.0;  // when WAM2 let go: the end of mode both
+  for (size_t k = 0; k < result.truth.size(); ++k)
+    if (result.truth[k].mode == GraspMode::both) released_s = result.time_s[k] + 0.1;
+  std::vector<size_t> saturated;
+  std::vector<TwoArmSnapshot> others;  // WAM1's J2 left out from the tug to 1 s after it
+  for (size_t k = 0; k < result.truth.size(); ++k) {
+    TwoArmSnapshot s = result.truth[k];
+    if (wam1_shoulder_saturated(config, s)) saturated.push_back(k);
+    if (stuck && result.time_s[k] >= 38.0 && result.time_s[k] < released_s + 1.0)
+      s.torques_N_m[0](1) = 0.0;
+    others.push_back(s);
+  }
+  const double largest = largest_torque_fraction(config, {result.time_s, others});
+  EXPECT_LT(largest, 0.999);
+  std::printf("worst tracking error %.1f mm, largest torque %.0f %% of its limit%s\n",
+              worst_tracking_m * 1e3, 100 * largest, stuck ? " (but WAM1's J2 in the tug)" : "");
+  if (!stuck) return;
+  ASSERT_FALSE(saturated.empty());
+  for (size_t k : saturated)
+    if (result.time_s[k] < released_s)
+      EXPECT_GT(result.truth[k].internal_force_N, 18.0) << result.time_s[k] << " s";
+  // Up to the saturation, J2's torque grows by the pull's moment: ΔF_internal · tool height
+  // (within 25 %: the dragged arm's own weight also leans further out).
+  const TwoArmSnapshot& before = result.truth[380];  // 38 s, as the pull begins
+  const TwoArmSnapshot& last = result.truth[saturated.front() - 1];
+  const double moment_N_m = (last.internal_force_N - before.internal_force_N) *
+                            last.tool_position_m[0].z();
+  EXPECT_NEAR(before.torques_N_m[0](1) - last.torques_N_m[0](1), moment_N_m, 0.25 * moment_N_m);
+  std::printf("WAM1's J2 saturated from %.1f s to %.1f s; internal force %.1f N at the onset\n",
+              result.time_s[saturated.front()], result.time_s[saturated.back()],
+              last.internal_force_N);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedArmTask,
