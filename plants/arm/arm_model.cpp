@@ -157,6 +157,12 @@ JointTorques ArmModel::bias_torques(const JointVector& joint_angles_rad,
                       parameters_.gravity_m_per_s2);
 }
 
+ArmStatics ArmModel::statics(const JointVector& joint_angles_rad) const {
+  const Frames f = frames(joint_angles_rad);
+  return {f.tool_position, tool_jacobian(f),
+          newton_euler(f, JointVector::Zero(), parameters_.gravity_m_per_s2)};
+}
+
 ArmDynamicsTerms ArmModel::dynamics(const JointVector& joint_angles_rad,
                                     const JointVector& joint_rates_rad_per_s) const {
   const Frames f = frames(joint_angles_rad);

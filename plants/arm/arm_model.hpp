@@ -23,6 +23,13 @@ struct ArmDynamicsTerms {
   JointTorques bias_torques_N_m = JointTorques::Zero();  // C(q, q̇) q̇ + g(q)
 };
 
+// What a controller needs of one arm at one pose, from one pass.
+struct ArmStatics {
+  Eigen::Vector3d tool_position_m = Eigen::Vector3d::Zero();
+  PositionJacobian position_jacobian = PositionJacobian::Zero();
+  JointTorques gravity_torques_N_m = JointTorques::Zero();
+};
+
 // Plain data: copies are independent and calls are const and thread-safe.
 class ArmModel {
  public:
@@ -45,6 +52,8 @@ class ArmModel {
   // C(q, q̇) q̇ + g(q) in one recursive Newton-Euler pass.
   JointTorques bias_torques(const JointVector& joint_angles_rad,
                             const JointVector& joint_rates_rad_per_s) const;
+  // Tool position, Jacobian and gravity torques together: the controller's tick.
+  ArmStatics statics(const JointVector& joint_angles_rad) const;
   // Tool position, Jacobian, mass matrix and bias torques together: the plant's RHS.
   ArmDynamicsTerms dynamics(const JointVector& joint_angles_rad,
                             const JointVector& joint_rates_rad_per_s) const;

@@ -33,9 +33,9 @@ ImpedanceControllerConfig load_impedance_controller_config(const std::string& pa
   return read_impedance_controller_config(ConfigMap::load_file(path));
 }
 
-Eigen::Matrix4d compound_jacobian(const ArmModel& model, const JointVector& joint_angles_rad) {
+Eigen::Matrix4d compound_jacobian(const PositionJacobian& position_jacobian) {
   Eigen::Matrix4d jacobian = Eigen::Matrix4d::Zero();
-  jacobian.topRows<3>() = model.position_jacobian(joint_angles_rad);
+  jacobian.topRows<3>() = position_jacobian;
   jacobian(3, kTwistJoint) = 1.0;
   return jacobian;
 }
@@ -44,9 +44,10 @@ JointTorques impedance_torques(const ArmModel& controller_model,
                                const JointVector& joint_angles_rad,
                                const JointVector& joint_rates_rad_per_s,
                                const CompoundSetPoint& set_point, const ImpedanceGains& gains) {
-  const Eigen::Matrix4d jacobian = compound_jacobian(controller_model, joint_angles_rad);
+  const ArmStatics arm = controller_model.statics(joint_angles_rad);
+  const Eigen::Matrix4d jacobian = compound_jacobian(arm.position_jacobian);
   Eigen::Vector4d error;  // a − a_d
-  error.head<3>() = controller_model.tool_position_m(joint_angles_rad) - set_point.position_m;
+  error.head<3>() = arm.tool_position_m - set_point.position_m;
   error(3) = joint_angles_rad(kTwistJoint) - set_point.q3_rad;
   Eigen::Vector4d rate_error = jacobian * joint_rates_rad_per_s;  // ȧ − ȧ_d
   rate_error.head<3>() -= set_point.velocity_m_per_s;
@@ -55,7 +56,7 @@ JointTorques impedance_torques(const ArmModel& controller_model,
   const Eigen::Vector4d force =
       gains.stiffness().cwiseProduct(error) + gains.damping().cwiseProduct(rate_error);
   const JointTorques torques =
-      controller_model.gravity_torques(joint_angles_rad) - jacobian.transpose() * force;
+      arm.gravity_torques_N_m - jacobian.transpose() * force;
   const JointTorques limits = controller_model.parameters().torque_limits_N_m();
   return torques.cwiseMax(-limits).cwiseMin(limits);
 }

@@ -41,7 +41,7 @@ ImpedanceControllerConfig read_impedance_controller_config(const ConfigMap& conf
 ImpedanceControllerConfig load_impedance_controller_config(const std::string& path);
 
 // Jₐ: the position Jacobian stacked with the row that selects q3.
-Eigen::Matrix4d compound_jacobian(const ArmModel& model, const JointVector& joint_angles_rad);
+Eigen::Matrix4d compound_jacobian(const PositionJacobian& position_jacobian);
 
 // `controller_model` is what the controller believes, which may differ from the plant.
 JointTorques impedance_torques(const ArmModel& controller_model,

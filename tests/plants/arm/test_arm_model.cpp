@@ -340,6 +340,10 @@ TEST(ArmModel, MatchesOrocosKdlToRoundOff) {
       EXPECT_EQ(terms.position_jacobian, model.position_jacobian(q)) << where;
       EXPECT_EQ(terms.mass_matrix, model.mass_matrix(q)) << where;
       EXPECT_EQ(terms.bias_torques_N_m, model.bias_torques(q, rates)) << where;
+      const ArmStatics statics = model.statics(q);
+      EXPECT_EQ(statics.tool_position_m, model.tool_position_m(q)) << where;
+      EXPECT_EQ(statics.position_jacobian, model.position_jacobian(q)) << where;
+      EXPECT_EQ(statics.gravity_torques_N_m, model.gravity_torques(q)) << where;
     }
   }
 }

@@ -36,7 +36,7 @@ TEST(ImpedanceController, SpringAndDamperActThroughTheCompoundJacobian) {
   set_point.position_m += Eigen::Vector3d(0.01, -0.02, 0.005);
   set_point.q3_rad += 0.05;
   set_point.velocity_m_per_s = Eigen::Vector3d(0.01, 0.0, 0.02);
-  const Eigen::Matrix4d jacobian = compound_jacobian(model, kPose);
+  const Eigen::Matrix4d jacobian = compound_jacobian(model.position_jacobian(kPose));
   Eigen::Vector4d error, rate_error;
   error << model.tool_position_m(kPose) - set_point.position_m, kPose(2) - set_point.q3_rad;
   rate_error = jacobian * kRates;
