@@ -3,9 +3,11 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/random.hpp"
 #include "pha/scoring.hpp"
+#include "properties/counterexample.hpp"
 #include "properties/estimate_signals.hpp"
 
 namespace handover {
@@ -96,7 +98,14 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
 }
 
 TrialOutcome HandoverCampaign::operator()(uint64_t trial, const std::string& failure_directory) const {
-  HandoverTrial result = run(trial, draw_parameters(trial));
+  const TrialParameters parameters = draw_parameters(trial);
+  HandoverTrial result;
+  try {
+    result = run(trial, parameters);
+  } catch (const std::exception& error) {  // a plant or estimator that gave up: say how to rerun it
+    throw std::runtime_error(std::string(error.what()) +
+                             "; reproduce: " + reproduce_command(config_, trial, parameters));
+  }
   const bool failed = std::any_of(result.outcome.verdicts.begin(), result.outcome.verdicts.end(),
                                   [](const auto& v) { return !v.second; });
   if (failed && !failure_directory.empty()) {

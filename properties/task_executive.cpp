@@ -18,6 +18,13 @@ std::vector<Waypoint> after(const Trajectory& trajectory, double time_s, double 
   return later;
 }
 
+// The arm stays at its last waypoint until `time_s`: a move appended after this starts from
+// there at `time_s`, not from the last waypoint's time, so the set point does not jump.
+void hold_until(Trajectory& arm, double time_s, std::vector<Waypoint>& moves) {
+  const Waypoint& last = arm.waypoints().back();
+  if (time_s > last.time_s + kTimeTolerance_s) moves.push_back({time_s, last.position_m, last.q3_rad});
+}
+
 void drop_commands_after(Task& task, double time_s) {
   std::erase_if(task.commands, [&](const CommandWindow& w) { return w.start_s > time_s; });
 }
@@ -81,8 +88,13 @@ void TaskExecutive::hold(double time_s, Task& task) {
 // The rest of the script, late by however long the decision took.
 void TaskExecutive::deliver(double time_s, Task& task) const {
   const double delay = time_s - options_.decision_time_s;
-  task.wam1 = task.wam1.followed_by(after(scripted_.wam1, options_.decision_time_s, delay));
-  task.wam2 = task.wam2.followed_by(after(scripted_.wam2, options_.decision_time_s, delay));
+  for (auto [arm, script] : {std::pair{&task.wam1, &scripted_.wam1}, std::pair{&task.wam2, &scripted_.wam2}}) {
+    std::vector<Waypoint> moves;
+    hold_until(*arm, time_s, moves);
+    const std::vector<Waypoint> rest = after(*script, options_.decision_time_s, delay);
+    moves.insert(moves.end(), rest.begin(), rest.end());
+    *arm = arm->followed_by(moves);
+  }
   for (CommandWindow w : scripted_.commands)
     if (w.start_s > options_.decision_time_s + kTimeTolerance_s) {
       w.start_s += delay;
@@ -105,11 +117,9 @@ void TaskExecutive::back_away(double from_s, Task& task) const {
   const double until = from_s + options_.move_duration_s;
   for (auto [arm, retreat] : {std::pair{&task.wam1, options_.wam1_retreat_m},
                               std::pair{&task.wam2, options_.wam2_retreat_m}}) {
-    const double q3 = arm->waypoints().back().q3_rad;
     std::vector<Waypoint> moves;
-    if (from_s > arm->waypoints().back().time_s + kTimeTolerance_s)
-      moves.push_back({from_s, arm->waypoints().back().position_m, q3});
-    moves.push_back({until, retreat, q3});
+    hold_until(*arm, from_s, moves);
+    moves.push_back({until, retreat, arm->waypoints().back().q3_rad});
     *arm = arm->followed_by(moves);
   }
 }

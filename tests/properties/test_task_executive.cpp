@@ -44,6 +44,23 @@ TEST_F(Executive, DeliversLateByTheTimeTheDecisionTook) {
   EXPECT_EQ(*executive.decided_at_s(), 47.0);
 }
 
+// A decision taken late (here at the 4 s timeout) resumes the script from where the arms were
+// held: the set points are continuous at the decision (a jump would be a force step on the arm).
+TEST_F(Executive, SetPointsAreContinuousWhereALateDecisionResumesTheScript) {
+  for (const EstimateStep& belief : {believing(0.02, 0.95, 0.03), believing(0.6, 0.4, 0.0)}) {
+    Task plan = scripted;
+    TaskExecutive executive(scripted, 0.1);
+    for (double t = 46.0; t < 49.95; t += 0.1) executive.update(t, believing(0.3, 0.35, 0.35), plan);
+    executive.update(50.0, belief, plan);
+    ASSERT_NE(executive.phase(), ExecutivePhase::waiting);
+    for (const Trajectory* arm : {&plan.wam1, &plan.wam2}) {
+      const Eigen::Vector3d held = arm->sample(49.9).position_m;
+      EXPECT_LT((arm->sample(50.0).position_m - held).norm(), 1e-12);
+      EXPECT_LT((arm->sample(50.0 + 1e-6).position_m - held).norm(), 1e-9);
+    }
+  }
+}
+
 TEST_F(Executive, AbortsOnBothFromTheNextSample) {
   TaskExecutive executive(scripted, 0.1);
   executive.update(46.0, believing(0.0, 0.05, 0.95), task);
