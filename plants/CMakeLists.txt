@@ -13,3 +13,5 @@ target_link_libraries(handover_plants PUBLIC handover::core SUNDIALS::cvode SUND
 target_include_directories(handover_plants PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 # The arm model, controller and planner checks add their sources from arm/.
 add_subdirectory(arm)
+# The Bullet contact plant adds its sources from bullet/.
+add_subdirectory(bullet)

@@ -1,6 +1,7 @@
 # The WAM4 arm: parameters, kinematics and dynamics (orocos-kdl), impedance control, planner check.
 target_sources(handover_plants PRIVATE
   arm_model.cpp
+  encoder_observation.cpp
   grasp_attachments.cpp
   impedance_controller.cpp
   reachability.cpp

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/random.hpp"
+#include "plants/arm/encoder_observation.hpp"
 #include "plants/arm/reachability.hpp"
 #include "plants/arm/two_arm_dynamics.hpp"
 
@@ -49,19 +50,13 @@ struct TwoArmState final : PlantState {
   long next_tick = 0;  // control ticks at next_tick · period, never accumulated
 };
 
-// What an arm's encoders read: the angle plus the trial's offset, in whole counts.
 JointVector measured_angles(const TwoArmState& s, int arm) {
-  const JointVector truth = s.integrator.state().segment<kArmJointCount>(kArmOffset[arm]);
-  JointVector measured;
-  for (int j = 0; j < kArmJointCount; ++j) {
-    const double counts = s.dynamics.arm(arm).parameters().joints[j].encoder_counts_per_rad;
-    measured(j) = std::round((truth(j) + s.encoder_offset_rad[arm](j)) * counts) / counts;
-  }
-  return measured;
+  return encoder_angles(s.dynamics.arm(arm).parameters(),
+                        s.integrator.state().segment<kArmJointCount>(kArmOffset[arm]),
+                        s.encoder_offset_rad[arm]);
 }
 
-// Joint rates are taken as the WAM's velocity filter delivers them: exact (no differencing
-// noise), a simplification of the controller's view.
+// Joint rates as the WAM's velocity filter delivers them: exact (no differencing noise).
 JointVector measured_rates(const TwoArmState& s, int arm) {
   return s.integrator.state().segment<kArmJointCount>(kArmOffset[arm] + kArmJointCount);
 }
@@ -208,21 +203,9 @@ PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) co
   const TwoArmSnapshot truth = snapshot(s);
   // WAM2's endpoint as its encoders see it, through the forward kinematics.
   const JointVector angles = measured_angles(s, 1);
-  const ArmModel& wam2 = s.dynamics.arm(1);
-  const Eigen::Vector3d position = wam2.tool_position_m(angles);
-  const Eigen::Vector3d velocity = wam2.position_jacobian(angles) * measured_rates(s, 1);
   PlantSample out;
-  TraceSample& sample = out.sample;
-  sample.time_s = s.time_s;
-  for (int i = 0; i < 3; ++i)
-    sample.position_m[i] = position[i] + s.noise.normal(0.0, config_.noise.position_sigma_m);
-  for (int i = 0; i < 3; ++i)
-    sample.velocity_m_per_s[i] =
-        velocity[i] + s.noise.normal(0.0, config_.noise.velocity_sigma_m_per_s);
-  sample.setpoint1_m = task.wam1.sample(t).position_m;
-  sample.setpoint2_m = task.wam2.sample(t).position_m;
-  sample.command = task.command_at(s.time_s);
-  sample.mode = s.mode;
+  out.sample = encoder_trace_sample(s.dynamics.arm(1), angles, measured_rates(s, 1), config_.noise,
+                                    s.noise, task, s.time_s, t, s.mode);
   out.extras.reserve(extra_columns().size());
   for (int j = 0; j < kArmJointCount; ++j) out.extras.push_back(angles(j));
   for (int arm : {1, 0})

@@ -3,3 +3,4 @@ handover_test(test_plants
     replay/test_trace_plant.cpp replay/test_trace_import.cpp
   LIBRARIES handover::plants)
 add_subdirectory(arm)
+add_subdirectory(bullet)
