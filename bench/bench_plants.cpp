@@ -1,8 +1,9 @@
 // Plant speed: one 60 s run of the hand-over task on one core (goals: endpoint plant ≤ 12 ms,
-// ≥ 5000× real time; two-arm plant ≤ 300 ms, ≥ 200× real time).
+// ≥ 5000× real time; two-arm plant ≤ 300 ms, ≥ 200× real time; Bullet plant ≤ 1.2 s, ≥ 50×).
 #include <benchmark/benchmark.h>
 
 #include "plants/arm/two_arm_plant.hpp"
+#include "plants/bullet/bullet_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 
 namespace handover {
@@ -33,6 +34,12 @@ void BM_TwoArmPlantTransfer60s(benchmark::State& state) {
   run_transfers(state, plant, "task_arm.yaml");
 }
 BENCHMARK(BM_TwoArmPlantTransfer60s)->Unit(benchmark::kMillisecond);
+
+void BM_BulletPlantTransfer60s(benchmark::State& state) {
+  const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
+  run_transfers(state, plant, "task_bullet.yaml");
+}
+BENCHMARK(BM_BulletPlantTransfer60s)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace handover

@@ -34,7 +34,7 @@ contact_mode:
 
 # Drawn per trial (from the trial's plant-parameter stream).
 randomisation:
-  encoder_offset_sigma_rad: 0.01   # both arms, each joint: the initialisation error (about 1 cm)
+  encoder_offset_sigma_rad: 0.003  # both arms, each joint: the initialisation error (about 3 mm)
   friction: [0.6, 1.0]             # pad-object μ, uniform, per hand
   grip_force_N: [30.0, 50.0]       # each pad's force limit, uniform, per hand
   mass_scale: [0.95, 1.05]         # × the trial's object mass, uniform

@@ -82,6 +82,7 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--plant", options->plant,
                       "Plant: endpoint; arm (two WAM4 arms: use --task configs/task_arm.yaml); "
+                      "bullet (contact plant: use --task configs/task_bullet.yaml); "
                       "replay (--config: the trace to replay)")
       ->capture_default_str();
   command->add_option("--config", options->config,

@@ -1,5 +1,6 @@
-# The Bullet plant: Bullet 3 in double precision (Debian's -float64 libraries; never mixed with
-# the single-precision ones, so BT_USE_DOUBLE_PRECISION is set for the whole plants library).
+# The Bullet plant: Bullet 3 in double precision (Debian's -float64 libraries, never mixed with
+# the single-precision ones). Only these sources include Bullet's headers (the public headers
+# speak Eigen), so only they are compiled with BT_USE_DOUBLE_PRECISION.
 find_package(Bullet REQUIRED)
 foreach(library BulletDynamics BulletCollision LinearMath)
   find_library(HANDOVER_${library}_FLOAT64 NAMES ${library}-float64 REQUIRED)
@@ -10,8 +11,10 @@ target_sources(handover_plants PRIVATE
   bullet_plant_config.cpp
   bullet_scene.cpp
   contact_mode.cpp
+  transfer_outcome.cpp
   wam4_multibody.cpp
 )
-target_include_directories(handover_plants PRIVATE ${BULLET_INCLUDE_DIRS})
-target_compile_definitions(handover_plants PRIVATE BT_USE_DOUBLE_PRECISION)
+set_source_files_properties(bullet_scene.cpp wam4_multibody.cpp TARGET_DIRECTORY handover_plants PROPERTIES
+  COMPILE_DEFINITIONS BT_USE_DOUBLE_PRECISION
+  COMPILE_OPTIONS "-isystem;${BULLET_INCLUDE_DIRS}")
 target_link_libraries(handover_plants PRIVATE ${handover_bullet_float64})

@@ -1,0 +1,57 @@
+// The scripted transfer on the Bullet plant under the default randomisation (configs/
+// plant_bullet.yaml) in 200 seeded trials: as the paper's hardware, it succeeds in at least
+// 95 %; each failure is printed with its physical cause. Also the outcome reader on the three
+// failure scenarios, whose causes are known.
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <cstdio>
+
+#include "plants/bullet/bullet_plant.hpp"
+#include "plants/bullet/transfer_outcome.hpp"
+#include "properties/statistics.hpp"
+
+namespace handover {
+namespace {
+
+const std::string kConfigDir = HANDOVER_CONFIG_DIR;
+
+TEST(BulletTransfer, SucceedsInAtLeast95PercentOf200SeededTrials) {
+  const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
+  const Task task = TaskConfig::load(kConfigDir + "/task_bullet.yaml").task("transfer");
+  constexpr int kTrials = 200;
+  std::vector<TransferOutcome> outcomes(kTrials);
+  tbb::parallel_for(0, kTrials, [&](int trial) {
+    const Trace trace = simulate(plant, task, {2.05, 2026, static_cast<uint64_t>(trial)},
+                                 plant.config().arms.sample_period_s);
+    outcomes[trial] = transfer_outcome(trace, task, plant.config().physics.gravity_m_per_s2);
+  });
+  int successes = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    successes += outcomes[trial].transferred;
+    if (!outcomes[trial].transferred)
+      std::printf("trial %d: %s: %s\n", trial, outcomes[trial].failure.c_str(),
+                  outcomes[trial].cause.c_str());
+  }
+  const ProbabilityInterval interval = clopper_pearson_interval(successes, kTrials, 0.95);
+  std::printf("transfer: %d / %d, 95 %% Clopper-Pearson [%.4f, %.4f]\n", successes, kTrials,
+              interval.lower, interval.upper);
+  EXPECT_GE(successes, 0.95 * kTrials);
+}
+
+TEST(BulletTransfer, FailureScenariosAreReadWithTheirCauses) {
+  const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
+  const TaskConfig tasks = TaskConfig::load(kConfigDir + "/task_bullet.yaml");
+  for (const std::string scenario : {"missed", "stuck", "slipped"}) {
+    const Task task = tasks.task(scenario);
+    const Trace trace = simulate(plant, task, {2.05, 1, 0}, plant.config().arms.sample_period_s);
+    const TransferOutcome outcome =
+        transfer_outcome(trace, task, plant.config().physics.gravity_m_per_s2);
+    EXPECT_FALSE(outcome.transferred) << scenario;
+    EXPECT_EQ(outcome.failure, scenario) << outcome.cause;
+    std::printf("%s: %s\n", scenario.c_str(), outcome.cause.c_str());
+  }
+}
+
+}  // namespace
+}  // namespace handover
