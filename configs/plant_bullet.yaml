@@ -36,7 +36,7 @@ contact_mode:
 randomisation:
   encoder_offset_sigma_rad: 0.003  # both arms, each joint: the initialisation error (about 3 mm)
   friction: [0.6, 1.0]             # pad-object μ, uniform, per hand
-  grip_force_N: [30.0, 50.0]       # each pad's force limit, uniform, per hand
+  grip_force_N: [60.0, 80.0]       # each pad's force limit, uniform, per hand
   mass_scale: [0.95, 1.05]         # × the trial's object mass, uniform
 
 # The physical cause given to each failure scenario of the task file (on top of the above);
