@@ -31,7 +31,8 @@ struct BulletState final : PlantState {
         models{ArmModel(config.arms.wam1), ArmModel(config.arms.wam2)},
         controller_models{
             ArmModel(with_scaled_masses(config.arms.wam1, config.arms.controller.model_mass_scale)),
-            ArmModel(with_scaled_masses(config.arms.wam2, config.arms.controller.model_mass_scale))},
+            ArmModel(
+                with_scaled_masses(config.arms.wam2, config.arms.controller.model_mass_scale))},
         noise(conditions.seed, conditions.trial, RandomPurpose::sensor_noise),
         reader(config.contact_mode, GraspMode::empty) {}
 
@@ -57,7 +58,8 @@ Eigen::Isometry3d pick_up_pose(const Task& task, const ArmModel& wam1) {
   const CommandWindow* close = nullptr;
   for (const CommandWindow& window : task.commands)
     if (window.command == HandCommand::WAM1_CLOSE && !close) close = &window;
-  if (!close) throw std::invalid_argument("bullet plant: the task has no WAM1-CLOSE to pick up the object");
+  if (!close)
+    throw std::invalid_argument("bullet plant: the task has no WAM1-CLOSE to pick up the object");
   const CompoundSetPoint at = compound_set_point(task, 0, close->start_s);
   const JointVector q =
       initial_joint_angles(wam1, at.position_m, at.q3_rad, ReachabilityOptions{}.seed_rad);
@@ -74,7 +76,8 @@ void issue_commands(BulletState& s, const Task& task, double now) {
   while (s.commands_issued < task.commands.size() &&
          task.commands[s.commands_issued].start_s <= now + kSimultaneous_s) {
     const HandCommand command = task.commands[s.commands_issued++].command;
-    const int hand = command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
+    const int hand =
+        command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
     const bool shut = command == HandCommand::WAM1_CLOSE || command == HandCommand::WAM2_CLOSE;
     if (hand == 0 && !shut && s.physics.wam1_stuck_closed) continue;  // the actuator fault
     if (s.pads[hand].shut != shut) s.pads[hand] = {shut, now};
@@ -97,10 +100,14 @@ void drive_pads(BulletState& s, const BulletHandConfig& hand, double now) {
 BulletPlant::BulletPlant(BulletPlantConfig config) : config_(std::move(config)) {}
 
 std::vector<std::string> BulletPlant::extra_columns() const {
-  return {"wam1_normal_force_N", "wam2_normal_force_N", "object_x_m",     "object_y_m",
-          "object_z_m",          "object_qw",           "object_qx",      "object_qy",
-          "object_qz",           "wam2_encoder_error_m", "wam1_friction", "wam2_friction",
-          "wam1_grip_force_N",   "wam2_grip_force_N",   "object_mass_kg", "wam1_stuck_closed"};
+  return {"wam1_normal_force_N", "wam2_normal_force_N",
+          "object_x_m",          "object_y_m",
+          "object_z_m",          "object_qw",
+          "object_qx",           "object_qy",
+          "object_qz",           "wam2_encoder_error_m",
+          "wam1_friction",       "wam2_friction",
+          "wam1_grip_force_N",   "wam2_grip_force_N",
+          "object_mass_kg",      "wam1_stuck_closed"};
 }
 
 BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
@@ -109,16 +116,19 @@ BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
   RandomStream draw(conditions.seed, conditions.trial, RandomPurpose::plant_parameters);
   BulletTrialPhysics physics;
   for (JointVector& offset : physics.encoder_offset_rad)
-    for (int j = 0; j < kArmJointCount; ++j) offset(j) = draw.normal(0.0, r.encoder_offset_sigma_rad);
+    for (int j = 0; j < kArmJointCount; ++j)
+      offset(j) = draw.normal(0.0, r.encoder_offset_sigma_rad);
   for (double& mu : physics.friction) mu = draw.uniform(r.friction_low, r.friction_high);
-  for (double& force : physics.grip_force_N) force = draw.uniform(r.grip_force_low_N, r.grip_force_high_N);
+  for (double& force : physics.grip_force_N)
+    force = draw.uniform(r.grip_force_low_N, r.grip_force_high_N);
   physics.object_mass_kg =
       conditions.object_mass_kg * draw.uniform(r.mass_scale_low, r.mass_scale_high);
   const auto cause = config_.scenarios.find(task.scenario);
   if (cause != config_.scenarios.end()) {
     physics.encoder_offset_rad[1] += cause->second.wam2_encoder_offset_rad;
     physics.wam1_stuck_closed = cause->second.wam1_stuck_closed;
-    if (cause->second.wam2_grip_force_N > 0.0) physics.grip_force_N[1] = cause->second.wam2_grip_force_N;
+    if (cause->second.wam2_grip_force_N > 0.0)
+      physics.grip_force_N[1] = cause->second.wam2_grip_force_N;
   }
   return physics;
 }
@@ -128,8 +138,9 @@ std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
   if (!(conditions.object_mass_kg > 0.0))
     throw std::invalid_argument("bullet plant: the object needs a positive mass (a rigid body)");
   if (task.initial_mode != GraspMode::empty)
-    throw std::invalid_argument("bullet plant: the object starts on its table, so the task's "
-                                "initial_mode must be empty");
+    throw std::invalid_argument(
+        "bullet plant: the object starts on its table, so the task's "
+        "initial_mode must be empty");
   auto state = std::make_unique<BulletState>(config_, conditions);
   BulletState& s = *state;
   s.physics = trial_physics(task, conditions);
@@ -152,11 +163,10 @@ std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
   s.scene.add_support(Eigen::Vector3d::Zero(), Eigen::Vector3d(3.0, 3.0, 0.05),
                       config_.support_friction);  // the floor
   for (int arm = 0; arm < 2; ++arm)
-    s.scene.set_joint_torques(arm, impedance_torques(s.controller_models[arm],
-                                                     measured_angles(s, arm),
-                                                     s.scene.joint_rates_rad_per_s(arm),
-                                                     compound_set_point(task, arm, 0.0),
-                                                     config_.arms.controller.gains));
+    s.scene.set_joint_torques(
+        arm, impedance_torques(s.controller_models[arm], measured_angles(s, arm),
+                               s.scene.joint_rates_rad_per_s(arm),
+                               compound_set_point(task, arm, 0.0), config_.arms.controller.gains));
   return state;
 }
 
@@ -170,9 +180,10 @@ void BulletPlant::do_advance(PlantState& plant_state, const Task& task, double t
     drive_pads(s, config_.hand, now);
     for (int arm = 0; arm < 2; ++arm)
       s.scene.set_joint_torques(
-          arm, impedance_torques(s.controller_models[arm], measured_angles(s, arm),
-                                 s.scene.joint_rates_rad_per_s(arm),
-                                 compound_set_point(task, arm, now), config_.arms.controller.gains));
+          arm,
+          impedance_torques(s.controller_models[arm], measured_angles(s, arm),
+                            s.scene.joint_rates_rad_per_s(arm), compound_set_point(task, arm, now),
+                            config_.arms.controller.gains));
     for (int k = 0; k < steps_per_tick; ++k) s.scene.step();
     ++s.ticks;
     s.reader.update(s.ticks * period, s.scene.normal_force_on_object_N(0),
@@ -207,10 +218,18 @@ PlantSample BulletPlant::do_sample(PlantState& plant_state, const Task& task) co
   const BulletTrialPhysics& physics = s.physics;
   out.extras = {truth.normal_force_N[0],
                 truth.normal_force_N[1],
-                p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(),
+                p.x(),
+                p.y(),
+                p.z(),
+                q.w(),
+                q.x(),
+                q.y(),
+                q.z(),
                 (s.models[1].tool_position_m(angles) - truth.tool_position_m[1]).norm(),
-                physics.friction[0], physics.friction[1],
-                physics.grip_force_N[0], physics.grip_force_N[1],
+                physics.friction[0],
+                physics.friction[1],
+                physics.grip_force_N[0],
+                physics.grip_force_N[1],
                 physics.object_mass_kg,
                 physics.wam1_stuck_closed ? 1.0 : 0.0};
   return out;

@@ -33,7 +33,8 @@ BulletPlantConfig BulletPlantConfig::load(const std::string& path) {
 BulletPlantConfig BulletPlantConfig::read(const ConfigMap& root) {
   BulletPlantConfig config;
   std::filesystem::path arm_file = root.text("arm_plant_file");
-  if (arm_file.is_relative()) arm_file = std::filesystem::path(root.file()).parent_path() / arm_file;
+  if (arm_file.is_relative())
+    arm_file = std::filesystem::path(root.file()).parent_path() / arm_file;
   config.arms = TwoArmPlantConfig::load(arm_file.string());
 
   const ConfigMap physics = root.map("physics");
@@ -64,8 +65,7 @@ BulletPlantConfig BulletPlantConfig::read(const ConfigMap& root) {
     throw hand.error("open_gap_m", "must be wider than the object (2 × half_extents_m[1])");
 
   const ConfigMap mode = root.map("contact_mode");
-  config.contact_mode.normal_force_threshold_N =
-      mode.number("normal_force_threshold_N", kPositive);
+  config.contact_mode.normal_force_threshold_N = mode.number("normal_force_threshold_N", kPositive);
   config.contact_mode.debounce_s = mode.number("debounce_s", kNonNegative);
   mode.reject_unknown_keys();
 

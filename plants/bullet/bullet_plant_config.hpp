@@ -13,7 +13,7 @@
 namespace handover {
 
 struct BulletHandConfig {
-  HandSettings pads;  // geometry; each trial draws its grip force and friction
+  HandSettings pads;            // geometry; each trial draws its grip force and friction
   double closing_time_s = 0.5;  // the pads' target travels from open to shut in this time
 };
 
@@ -27,9 +27,9 @@ struct ContactModeConfig {
 // Drawn once per trial from the trial's plant-parameter stream.
 struct BulletRandomisation {
   double encoder_offset_sigma_rad = 0.01;  // both arms, each joint: the initialisation error
-  double friction_low = 0.6, friction_high = 1.0;       // pad-object μ, uniform, per hand
+  double friction_low = 0.6, friction_high = 1.0;            // pad-object μ, uniform, per hand
   double grip_force_low_N = 30.0, grip_force_high_N = 50.0;  // per hand, uniform
-  double mass_scale_low = 0.95, mass_scale_high = 1.05;  // × the trial's object mass, uniform
+  double mass_scale_low = 0.95, mass_scale_high = 1.05;      // × the trial's object mass, uniform
 };
 
 // What makes a scenario's failure happen (applied on top of the randomisation).
@@ -43,7 +43,7 @@ struct BulletPlantConfig {
   TwoArmPlantConfig arms;  // its grasp springs and integrator are not used here
   PhysicsSettings physics;
   BulletHandConfig hand;
-  ObjectSettings object;    // its mass is the trial's
+  ObjectSettings object;          // its mass is the trial's
   double support_friction = 0.5;  // object on the table and the floor
   ContactModeConfig contact_mode;
   BulletRandomisation randomisation;

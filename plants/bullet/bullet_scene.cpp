@@ -187,7 +187,8 @@ int BulletScene::add_arm(const Wam4Parameters& arm, const HandSettings& settings
   w.bodies.push_back(std::move(body));
   w.finish_hand(hand, settings);
   // Coulomb friction: a velocity motor holding q̇ = 0 with at most F_c of torque.
-  for (int j = 0; j < kArmJointCount; ++j) w.motor(hand.body, j, arm.joints[j].coulomb_friction_N_m);
+  for (int j = 0; j < kArmJointCount; ++j)
+    w.motor(hand.body, j, arm.joints[j].coulomb_friction_N_m);
   return static_cast<int>(w.hands.size()) - 1;
 }
 
@@ -228,9 +229,9 @@ void BulletScene::add_support(const Eigen::Vector3d& top_center_m,
   World& w = *world_;
   auto table = std::make_unique<btCollisionObject>();
   table->setCollisionShape(w.box(half_extents_m));
-  table->setWorldTransform(btTransform(
-      btQuaternion::getIdentity(),
-      to_bullet(top_center_m - half_extents_m.z() * Eigen::Vector3d::UnitZ())));
+  table->setWorldTransform(
+      btTransform(btQuaternion::getIdentity(),
+                  to_bullet(top_center_m - half_extents_m.z() * Eigen::Vector3d::UnitZ())));
   table->setFriction(friction);
   table->setUserIndex(kNotAPad);
   w.world.addCollisionObject(table.get(), kSupportGroup, kObjectGroup);
@@ -257,8 +258,8 @@ void BulletScene::step() {
   World& w = *world_;
   for (Hand& hand : w.hands)
     for (int j = 0; j < hand.arm_joints; ++j)
-      hand.body->addJointTorque(
-          j, hand.torques_N_m(j) - hand.viscous[j] * hand.body->getJointVel(j));
+      hand.body->addJointTorque(j,
+                                hand.torques_N_m(j) - hand.viscous[j] * hand.body->getJointVel(j));
   w.world.stepSimulation(w.physics.time_step_s, 0, w.physics.time_step_s);
   w.time_s += w.physics.time_step_s;
   for (Hand& hand : w.hands) hand.normal_force_N = 0.0;
@@ -304,8 +305,10 @@ Eigen::Isometry3d BulletScene::tool_pose(int index) const {
     pose.linear() = from_bullet(hand.body->getWorldToBaseRot()).conjugate().toRotationMatrix();
     return pose;
   }
-  pose.translation() = from_bullet(hand.body->localPosToWorld(hand.hand_link, to_bullet(plate_in_body)));
-  const btMatrix3x3 body_to_world = hand.body->localFrameToWorld(hand.hand_link, btMatrix3x3::getIdentity());
+  pose.translation() =
+      from_bullet(hand.body->localPosToWorld(hand.hand_link, to_bullet(plate_in_body)));
+  const btMatrix3x3 body_to_world =
+      hand.body->localFrameToWorld(hand.hand_link, btMatrix3x3::getIdentity());
   Eigen::Matrix3d rotation;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) rotation(r, c) = body_to_world[r][c];
@@ -315,7 +318,8 @@ Eigen::Isometry3d BulletScene::tool_pose(int index) const {
 
 double BulletScene::pad_closure_m(int index) const {
   const Hand& hand = world_->hand(index);
-  return 0.5 * (hand.body->getJointPos(hand.pad_links[0]) + hand.body->getJointPos(hand.pad_links[1]));
+  return 0.5 *
+         (hand.body->getJointPos(hand.pad_links[0]) + hand.body->getJointPos(hand.pad_links[1]));
 }
 
 Eigen::Isometry3d BulletScene::object_pose() const {

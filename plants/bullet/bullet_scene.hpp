@@ -29,7 +29,7 @@ struct HandSettings {
   Eigen::Vector3d grasp_center_in_tool_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d pad_half_extents_m = Eigen::Vector3d(0.015, 0.005, 0.02);  // tool x, y, z
   double pad_mass_kg = 0.1;
-  double open_gap_m = 0.12;  // between the pads' faces when open
+  double open_gap_m = 0.12;    // between the pads' faces when open
   double grip_force_N = 40.0;  // each pad's actuator force limit
   double friction = 0.8;       // pad-object Coulomb coefficient
 };

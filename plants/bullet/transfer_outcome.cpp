@@ -30,7 +30,8 @@ TransferOutcome transfer_outcome(const Trace& trace, const Task& task, double gr
   const GraspMode mode = trace.samples[last].mode.value_or(GraspMode::empty);
   const auto column = [&](const std::string& name) {
     const int index = trace.extra_column(name);
-    if (index < 0) throw std::invalid_argument("transfer outcome: the trace has no " + name + " column");
+    if (index < 0)
+      throw std::invalid_argument("transfer outcome: the trace has no " + name + " column");
     return trace.extra(last, index);
   };
   if (mode == GraspMode::WAM2) {
@@ -39,15 +40,17 @@ TransferOutcome transfer_outcome(const Trace& trace, const Task& task, double gr
   }
   if (!ever_both) {
     outcome.failure = "missed";
-    outcome.cause = format("WAM2's hand never closed on the object: its encoders' initialisation "
-                           "error puts the hand %.1f cm from where it believes (%.0f N on the pads)",
-                           100.0 * column("wam2_encoder_error_m"), column("wam2_normal_force_N"));
+    outcome.cause = format(
+        "WAM2's hand never closed on the object: its encoders' initialisation "
+        "error puts the hand %.1f cm from where it believes (%.0f N on the pads)",
+        100.0 * column("wam2_encoder_error_m"), column("wam2_normal_force_N"));
   } else if (mode == GraspMode::both) {
     outcome.failure = "stuck";
-    outcome.cause = column("wam1_stuck_closed") > 0.5
-                        ? "WAM1's finger actuator did not open on WAM1-OPEN"
-                        : format("WAM1's pads still press on the object (%.0f N) with WAM2's (%.0f N)",
-                                 column("wam1_normal_force_N"), column("wam2_normal_force_N"));
+    outcome.cause =
+        column("wam1_stuck_closed") > 0.5
+            ? "WAM1's finger actuator did not open on WAM1-OPEN"
+            : format("WAM1's pads still press on the object (%.0f N) with WAM2's (%.0f N)",
+                     column("wam1_normal_force_N"), column("wam2_normal_force_N"));
   } else {
     outcome.failure = "slipped";
     const double hold = column("wam2_friction") * column("wam2_grip_force_N");

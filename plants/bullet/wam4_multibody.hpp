@@ -13,7 +13,7 @@ namespace handover::bullet_detail {
 
 struct BodyFrame {
   double mass_kg = 0.0;
-  Eigen::Vector3d center_of_mass_m = Eigen::Vector3d::Zero();  // c, in the DH frame
+  Eigen::Vector3d center_of_mass_m = Eigen::Vector3d::Zero();    // c, in the DH frame
   Eigen::Matrix3d principal_axes = Eigen::Matrix3d::Identity();  // P, a rotation
   Eigen::Vector3d principal_inertia_kg_m2 = Eigen::Vector3d::Zero();
 };
@@ -25,7 +25,7 @@ BodyFrame body_frame(const MassProperties& mass);
 // frame · Rz(q) · offset (revolute about the parent's z through its origin) or · offset (fixed).
 struct LinkPlacement {
   btQuaternion rotation_parent_to_this;
-  btVector3 joint_axis;  // in the child's frame
+  btVector3 joint_axis;           // in the child's frame
   btVector3 parent_com_to_pivot;  // in the parent's frame
   btVector3 pivot_to_com;         // in the child's frame
 };

@@ -28,8 +28,7 @@ TEST(BulletPlantConfig, BadValuesNameFileLineAndField) {
   text.replace(text.find("plant_arm.yaml"), 14, kConfigDir + "/plant_arm.yaml");
   const testing::TempDir dir;
   const std::string path = dir.write("plant_bullet.yaml", text);
-  const std::string message =
-      testing::input_error_message([&] { BulletPlantConfig::load(path); });
+  const std::string message = testing::input_error_message([&] { BulletPlantConfig::load(path); });
   EXPECT_NE(message.find(path), std::string::npos) << message;
   EXPECT_NE(message.find("randomisation.friction"), std::string::npos) << message;
   EXPECT_NE(message.find("low <= high"), std::string::npos) << message;

@@ -21,7 +21,8 @@ PhysicsSettings shipped_physics() {
 TEST(BulletScene, ToolPoseMatchesTheDhForwardKinematics) {
   const Wam4Parameters arm = wam2();
   const ArmModel model(arm);
-  for (const JointVector& q : {JointVector(0.3, -0.4, 0.5, 1.2), JointVector(-1.0, 0.7, -0.3, 2.4)}) {
+  for (const JointVector& q :
+       {JointVector(0.3, -0.4, 0.5, 1.2), JointVector(-1.0, 0.7, -0.3, 2.4)}) {
     BulletScene scene(PhysicsSettings{});
     scene.add_arm(arm, HandSettings{}, q);
     const Eigen::Isometry3d pose = scene.tool_pose(0);
@@ -33,7 +34,8 @@ TEST(BulletScene, ToolPoseMatchesTheDhForwardKinematics) {
 // From rest with no torque and no friction, the first step's q̇ / Δt is M(q)⁻¹ (−g(q)).
 TEST(BulletScene, JointAccelerationsMatchTheRigidBodyModel) {
   Wam4Parameters arm = wam2();
-  for (ArmJoint& joint : arm.joints) joint.viscous_friction_N_m_s_per_rad = joint.coulomb_friction_N_m = 0.0;
+  for (ArmJoint& joint : arm.joints)
+    joint.viscous_friction_N_m_s_per_rad = joint.coulomb_friction_N_m = 0.0;
   HandSettings hand;
   hand.pad_mass_kg = 1e-6;  // the pads' mass is not in the model's payload
   const JointVector q(0.2, 0.5, -0.4, 1.6);
