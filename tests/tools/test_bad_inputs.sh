@@ -62,7 +62,7 @@ expect_failure "field 'command_window_steps'" \
 expect_failure "directory '/nonexistent' does not exist" \
   "$cli" estimate "$trace" -o out.csv --summary /nonexistent/out.json
 expect_failure "unknown scenario 'dropped'" "$cli" simulate --scenario dropped -o out.csv
-expect_failure "unknown plant 'bullet'" "$cli" simulate --plant bullet -o out.csv
+expect_failure "unknown plant 'mujoco'" "$cli" simulate --plant mujoco -o out.csv
 expect_failure "empty_window.yaml:3: field 'properties[0].formula'" \
   "$cli" check empty_window.yaml "$trace" --json out.json
 
