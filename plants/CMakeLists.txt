@@ -13,3 +13,5 @@ target_link_libraries(handover_plants PUBLIC handover::core SUNDIALS::cvode SUND
 add_subdirectory(arm)
 # The real WAM driver: its libbarrett-free part here, the adapter when HANDOVER_WITH_LIBBARRETT.
 add_subdirectory(wam_driver)
+# The Bullet contact plant adds its sources from bullet/.
+add_subdirectory(bullet)

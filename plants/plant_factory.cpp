@@ -5,6 +5,7 @@
 #include "core/shipped_config.hpp"
 #include "core/text_file.hpp"
 #include "plants/arm/two_arm_plant.hpp"
+#include "plants/bullet/bullet_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 #include "plants/replay/trace_plant.hpp"
 
@@ -27,8 +28,8 @@ PlantFactory::PlantFactory(std::string name, const std::string& config_path) : n
     config_path_ = config_path;
     return;
   }
-  if (name_ != "endpoint" && name_ != "arm")
-    throw std::invalid_argument("unknown plant '" + name_ + "'; known: endpoint, arm, replay");
+  if (name_ != "endpoint" && name_ != "arm" && name_ != "bullet")
+    throw std::invalid_argument("unknown plant '" + name_ + "'; known: endpoint, arm, bullet, replay");
   config_path_ = config_path.empty() ? shipped_config("plant_" + name_ + ".yaml") : config_path;
   config_text_ = read_text_file(config_path_);
 }
@@ -43,6 +44,11 @@ PlantChoice PlantFactory::make(const std::vector<NumberOverride>& overrides) con
   }
   const ConfigMap root = ConfigMap::load_text(override_numbers(config_text_, config_path_, overrides), config_path_);
   if (name_ == "arm") return build<TwoArmPlant, TwoArmPlantConfig>(root);
+  if (name_ == "bullet") {  // samples as its arms' config says
+    BulletPlantConfig config = BulletPlantConfig::read(root);
+    const double period = config.arms.sample_period_s;
+    return {std::make_unique<BulletPlant>(std::move(config)), period};
+  }
   return build<EndpointPlant, EndpointPlantConfig>(root);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The plants a run may ask for by name (endpoint, arm, replay), each built from its config
+// The plants a run may ask for by name (endpoint, arm, bullet, replay), each built from its config
 // file, optionally with some of that file's numbers changed first: a campaign's per-trial plant
 // parameters apply to every plant this way, with the plant's own validation.
 #include <memory>

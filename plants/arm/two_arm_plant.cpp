@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/random.hpp"
+#include "plants/arm/encoder_observation.hpp"
 #include "plants/arm/reachability.hpp"
 #include "plants/arm/two_arm_dynamics.hpp"
 #include "plants/wam_driver/wam_recording.hpp"
@@ -46,19 +47,13 @@ struct TwoArmState final : PlantState {
   long next_tick = 0;  // control ticks at next_tick · period, never accumulated
 };
 
-// What an arm's encoders read: the angle plus the trial's offset, in whole counts.
 JointVector measured_angles(const TwoArmState& s, int arm) {
-  const JointVector truth = s.integrator.state().segment<kArmJointCount>(kArmOffset[arm]);
-  JointVector measured;
-  for (int j = 0; j < kArmJointCount; ++j) {
-    const double counts = s.dynamics.arm(arm).parameters().joints[j].encoder_counts_per_rad;
-    measured(j) = std::round((truth(j) + s.encoder_offset_rad[arm](j)) * counts) / counts;
-  }
-  return measured;
+  return encoder_angles(s.dynamics.arm(arm).parameters(),
+                        s.integrator.state().segment<kArmJointCount>(kArmOffset[arm]),
+                        s.encoder_offset_rad[arm]);
 }
 
-// Joint rates are taken as the WAM's velocity filter delivers them: exact (no differencing
-// noise), a simplification of the controller's view.
+// Joint rates as the WAM's velocity filter delivers them: exact (no differencing noise).
 JointVector measured_rates(const TwoArmState& s, int arm) {
   return s.integrator.state().segment<kArmJointCount>(kArmOffset[arm] + kArmJointCount);
 }

@@ -18,11 +18,12 @@ TEST(PlantFactory, BuildsEachPlantByNameFromItsShippedConfig) {
   const PlantChoice arm = make_plant("arm", "");
   EXPECT_EQ(arm.plant->name(), "arm");
   EXPECT_EQ(PlantFactory("arm", "").config_path(), kConfigDir + "/plant_arm.yaml");
+  EXPECT_EQ(make_plant("bullet", "").plant->name(), "bullet");
   try {
-    make_plant("bullet", "");
+    make_plant("mujoco", "");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown plant 'bullet'; known: endpoint, arm, replay");
+    EXPECT_STREQ(e.what(), "unknown plant 'mujoco'; known: endpoint, arm, bullet, replay");
   }
   EXPECT_THROW(make_plant("replay", ""), std::invalid_argument);  // a replay needs its trace
 }
