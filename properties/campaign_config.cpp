@@ -52,10 +52,12 @@ const std::vector<ParameterSpec>& campaign_parameters() {
   return specs;
 }
 
-CampaignConfig CampaignConfig::load(const std::string& path) {
+CampaignConfig CampaignConfig::load(const std::string& path) { return parse(read_text_file(path), path); }
+
+CampaignConfig CampaignConfig::parse(const std::string& text, const std::string& path) {
   CampaignConfig c;
   c.file = path;
-  c.text = read_text_file(path);
+  c.text = text;
   const ConfigMap root = ConfigMap::load_text(c.text, path);
   c.name = root.text("name");
   c.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9.007e15}));

@@ -52,6 +52,8 @@ struct CampaignConfig {
   std::string text;    // the file's bytes, for the fingerprint
 
   static CampaignConfig load(const std::string& path);
+  // `text` as if read from `path` (relative file names resolve beside it).
+  static CampaignConfig parse(const std::string& text, const std::string& path);
 };
 
 // The change a plant parameter (plant.<field>: set, plant_scale.<field>: scale) makes to the

@@ -7,7 +7,8 @@ set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
-targets=(fuzz_trace fuzz_task fuzz_model fuzz_formula fuzz_property_suite fuzz_plant_config fuzz_import_mapping)
+targets=(fuzz_trace fuzz_task fuzz_model fuzz_formula fuzz_property_suite fuzz_plant_config fuzz_import_mapping
+         fuzz_campaign)
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++ -DHANDOVER_BUILD_FUZZERS=ON \

@@ -15,6 +15,8 @@ handover_fuzzer(fuzz_formula handover::properties)
 handover_fuzzer(fuzz_property_suite handover::properties)
 handover_fuzzer(fuzz_plant_config handover::plants)
 handover_fuzzer(fuzz_import_mapping handover::plants)
+handover_fuzzer(fuzz_campaign handover::properties)
+target_compile_definitions(fuzz_campaign PRIVATE HANDOVER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_custom_target(fuzzers DEPENDS fuzz_trace fuzz_task fuzz_model fuzz_formula
                                   fuzz_property_suite fuzz_plant_config
-                                  fuzz_import_mapping)
+                                  fuzz_import_mapping fuzz_campaign)
