@@ -17,7 +17,7 @@ hands:
   grasp_center_in_tool_m: [0.0, 0.0, 0.0]
   pad_half_extents_m: [0.03, 0.005, 0.03]    # along the tool's x, y (thickness), z
   pad_mass_kg: 0.1                           # each; taken out of the arm file's hand payload
-  open_gap_m: 0.16                           # between the pads' faces, open
+  open_gap_m: 0.16                           # between the pads' faces, open (12 cm: the open pad clipped the object on the approach)
   closing_time_s: 0.5
 
 # The object: a box of the trial's mass (× the mass scale below). Bullet multiplies the two
