@@ -15,10 +15,17 @@ physics:
 # object pushes with its force limit, the trial's grip force (randomisation below).
 hands:
   grasp_center_in_tool_m: [0.0, 0.0, 0.0]
-  pad_half_extents_m: [0.03, 0.005, 0.03]    # along the tool's x, y (thickness), z
+  pad_half_extents_m: [0.02, 0.005, 0.025]   # along the tool's x, y (thickness), z: inside the object's face
   pad_mass_kg: 0.1                           # each; taken out of the arm file's hand payload
+  torsional_friction_radius_m: 0.013        # friction torque ≤ μ · this · N: 2/3 of a 2 cm disc
   open_gap_m: 0.16                           # between the pads' faces, open (12 cm: the open pad clipped the object on the approach)
   closing_time_s: 0.5
+  # The parallel gripper's linkage, a spring-damper on the pads' common displacement (at most
+  # the grip force): it centres the object between the pads and holds it there. Without it a
+  # held object sits in neutral balance between two pads pushing at their force limits and
+  # drifts along the pad axis (3 cm within seconds), and WAM2's pads then miss or clip it.
+  centring_stiffness_N_per_m: 2000.0         # 2 kg off a level pad axis by 5 degrees: 0.9 mm
+  centring_damping_N_s_per_m: 40.0
 
 # The object: a box of the trial's mass (× the mass scale below). Bullet multiplies the two
 # surfaces' coefficients; the object's own is 1, so the pads' and supports' are the pairs'.
@@ -34,9 +41,9 @@ contact_mode:
 
 # Drawn per trial (from the trial's plant-parameter stream).
 randomisation:
-  encoder_offset_sigma_rad: 0.003  # both arms, each joint: the initialisation error (about 3 mm)
+  encoder_offset_sigma_rad: 0.010  # both arms, each joint: the initialisation error (about 1 cm at the tool)
   friction: [0.6, 1.0]             # pad-object μ, uniform, per hand
-  grip_force_N: [60.0, 80.0]       # each pad's force limit, uniform, per hand
+  grip_force_N: [30.0, 80.0]       # each pad's force limit, uniform, per hand
   mass_scale: [0.95, 1.05]         # × the trial's object mass, uniform
 
 # The physical cause given to each failure scenario of the task file (on top of the above);

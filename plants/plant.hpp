@@ -7,6 +7,7 @@
 // PlantState the caller owns, so one plant serves many Monte-Carlo trials at once.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,14 @@ struct TrialConditions {
   double object_mass_kg = 2.05;
   uint64_t seed = 0;   // campaign seed
   uint64_t trial = 0;  // trial index: the trial's streams derive from (seed, trial)
+};
+
+// What became of the object in a finished trial, on plants whose failures come from physics
+// rather than from the task's outcome table: handed over or not, and if not why.
+struct TransferOutcome {
+  bool transferred = false;  // WAM2 alone carried the object when its WAM2-OPEN window opened
+  std::string failure;       // "missed", "stuck", "slipped"; empty when transferred
+  std::string cause;         // the physical reason, with its numbers
 };
 
 class PlantState {
@@ -47,6 +56,11 @@ class Plant {
   // Names of the extra numeric columns this plant records beside the standard trace.
   virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual std::string name() const = 0;
+  // Read from a finished trial's trace (with this plant's extra columns); none on plants that
+  // follow the task's outcome table or know nothing of the object.
+  virtual std::optional<TransferOutcome> physical_outcome(const Trace&) const {
+    return std::nullopt;
+  }
 
  private:
   virtual std::unique_ptr<PlantState> do_start(const Task& task,

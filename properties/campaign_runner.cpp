@@ -36,11 +36,6 @@ std::string format_number(double value) {
 
 std::string format_percent(double fraction) { return format_number(100.0 * fraction) + "%"; }
 
-bool any_failed(const TrialRecord& record) {
-  return std::any_of(record.outcome.verdicts.begin(), record.outcome.verdicts.end(),
-                     [](const auto& verdict) { return !verdict.second; });
-}
-
 void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
   AtomicFile file(path.string());
   file.stream() << value.dump(2) << '\n';
@@ -92,7 +87,7 @@ class CampaignState {
       : log_(trials_path.string()) {
     progress_.total = total;
     for (TrialRecord& record : resumed) {
-      if (any_failed(record)) ++progress_.failures;
+      if (any_requirement_failed(record.outcome)) ++progress_.failures;
       const uint64_t index = record.index;
       records_.emplace(index, std::move(record));
     }
@@ -139,7 +134,7 @@ class CampaignState {
     log_.append(record);
     ++progress_.done;
     ++progress_.run_now;
-    if (any_failed(record)) ++progress_.failures;
+    if (any_requirement_failed(record.outcome)) ++progress_.failures;
     total_trial_time_s_ += record.duration_s;
     max_trial_time_s_ = std::max(max_trial_time_s_, record.duration_s);
     const uint64_t index = record.index;

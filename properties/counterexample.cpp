@@ -53,8 +53,7 @@ std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campa
   std::pair<double, double> worst_key{std::numeric_limits<double>::infinity(), 0.0};
   for (const TrialRecord& record : records)
     for (const auto& [property, holds] : record.outcome.verdicts) {
-      // outcome.* are indicators whose rates the campaign reports, not requirements.
-      if (holds || property.rfind("outcome.", 0) == 0) continue;
+      if (holds || is_indicator(property)) continue;
       const nlohmann::json& robustness = record.outcome.details["robustness"];
       // A failure without a finite margin (a boolean one) ranks as the worst of all.
       const double value = robustness.contains(property) ? robustness[property].get<double>()

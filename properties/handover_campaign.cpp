@@ -38,14 +38,16 @@ HandoverCampaign::HandoverCampaign(CampaignConfig config)
       plant_(config_.plant, config_.plant_config),
       nominal_plant_(plant_.make()) {
   for (const std::string& scenario : config_.scenarios) tasks_.task(scenario);  // known names
-  for (const std::string& suite : config_.suites) suites_.push_back(PropertySuite::load_file(suite));
+  for (const std::string& suite : config_.suites)
+    suites_.push_back(PropertySuite::load_file(suite));
   make_estimator(config_.estimator, discretise(PhaModel::load(config_.model)), {config_.k});
 }
 
 TrialParameters HandoverCampaign::draw_parameters(uint64_t trial) const {
   RandomStream stream(config_.seed, trial, RandomPurpose::campaign_parameters);
   TrialParameters parameters;
-  for (const auto& [name, distribution] : config_.parameters) parameters[name] = distribution.draw(stream);
+  for (const auto& [name, distribution] : config_.parameters)
+    parameters[name] = distribution.draw(stream);
   return parameters;
 }
 
@@ -60,7 +62,9 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   const PlantChoice trial_plant = overrides.empty() ? PlantChoice{} : plant_.make(overrides);
   const PlantChoice& plant = overrides.empty() ? nominal_plant_ : trial_plant;
   const DiscreteModel model = discretise(PhaModel::load(config_.model, mass));
-  OnlineTrialOptions options{config_.estimator, {config_.k}, trial_faults(parameters),
+  OnlineTrialOptions options{config_.estimator,
+                             {config_.k},
+                             trial_faults(parameters),
                              value_or(parameters, "fault.command_delay_s", 0.0)};
   result.run = run_online_trial(*plant.plant, plant.sample_period_s, task, model,
                                 {mass, config_.seed, trial}, options);
@@ -83,21 +87,32 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   for (TaskOutcome o : {TaskOutcome::delivered, TaskOutcome::aborted_safely, TaskOutcome::dropped,
                         TaskOutcome::unsafe})
     outcome.verdicts["outcome." + std::string(to_string(o))] = task_outcome == o;
-  if (result.scenario == "transfer") outcome.verdicts["task.delivers_a_good_transfer"] = task_outcome == TaskOutcome::delivered;
-  if (result.scenario == "stuck") outcome.verdicts["task.aborts_a_stuck_transfer"] = task_outcome == TaskOutcome::aborted_safely;
+  if (result.scenario == "transfer")
+    outcome.verdicts["task.delivers_a_good_transfer"] = task_outcome == TaskOutcome::delivered;
+  if (result.scenario == "stuck")
+    outcome.verdicts["task.aborts_a_stuck_transfer"] = task_outcome == TaskOutcome::aborted_safely;
+
+  // On a plant whose failures come from physics, whether the object was handed over, and why not.
+  const std::optional<TransferOutcome> physical = plant.plant->physical_outcome(result.run.trace);
+  if (physical) outcome.verdicts["physics.transferred"] = physical->transferred;
 
   std::vector<int> truth;
-  for (const TraceSample& s : result.run.trace.samples) truth.push_back(s.mode ? static_cast<int>(*s.mode) : -1);
+  for (const TraceSample& s : result.run.trace.samples)
+    truth.push_back(s.mode ? static_cast<int>(*s.mode) : -1);
   const EstimateScore score = score_estimates(result.run.estimates, truth, kGraspModeCount);
   outcome.details = {{"scenario", result.scenario},
                      {"parameters", parameters},
                      {"task_outcome", std::string(to_string(task_outcome))},
                      {"map_error_percent", score.map_error_percent},
                      {"robustness", robustness}};
+  if (physical && !physical->transferred)
+    outcome.details["physical_failure"] = {{"failure", physical->failure},
+                                           {"cause", physical->cause}};
   return result;
 }
 
-TrialOutcome HandoverCampaign::operator()(uint64_t trial, const std::string& failure_directory) const {
+TrialOutcome HandoverCampaign::operator()(uint64_t trial,
+                                          const std::string& failure_directory) const {
   const TrialParameters parameters = draw_parameters(trial);
   HandoverTrial result;
   try {
@@ -106,16 +121,15 @@ TrialOutcome HandoverCampaign::operator()(uint64_t trial, const std::string& fai
     throw std::runtime_error(std::string(error.what()) +
                              "; reproduce: " + reproduce_command(config_, trial, parameters));
   }
-  const bool failed = std::any_of(result.outcome.verdicts.begin(), result.outcome.verdicts.end(),
-                                  [](const auto& v) { return !v.second; });
-  if (failed && !failure_directory.empty()) {
+  if (any_requirement_failed(result.outcome) && !failure_directory.empty()) {
     std::filesystem::create_directories(failure_directory);
     write_trace(result.run.trace, failure_directory + "/trial_" + std::to_string(trial) + ".csv");
   }
   return result.outcome;
 }
 
-CampaignOptions HandoverCampaign::runner_options(const std::string& output_directory, int threads) const {
+CampaignOptions HandoverCampaign::runner_options(const std::string& output_directory,
+                                                 int threads) const {
   CampaignOptions options;
   options.output_directory = output_directory;
   // The campaign's own bytes and seed: editing the file makes it another campaign.

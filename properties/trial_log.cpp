@@ -11,6 +11,13 @@
 
 namespace handover {
 
+bool is_indicator(const std::string& verdict) { return verdict.rfind("outcome.", 0) == 0; }
+
+bool any_requirement_failed(const TrialOutcome& outcome) {
+  return std::any_of(outcome.verdicts.begin(), outcome.verdicts.end(),
+                     [](const auto& verdict) { return !verdict.second && !is_indicator(verdict.first); });
+}
+
 nlohmann::json to_json(const TrialRecord& record) {
   return {{"index", record.index},
           {"verdicts", record.outcome.verdicts},

@@ -17,6 +17,11 @@ struct TrialOutcome {
   nlohmann::json details = nlohmann::json::object();
 };
 
+// Verdicts named outcome.<name> are indicators (which way a trial ended) whose rates the
+// campaign reports, not requirements: a trial fails when one of its other verdicts is false.
+bool is_indicator(const std::string& verdict);
+bool any_requirement_failed(const TrialOutcome& outcome);
+
 struct TrialRecord {
   uint64_t index = 0;
   TrialOutcome outcome;

@@ -1,10 +1,10 @@
 # The scripted transfer on the Bullet contact plant: every failure comes from physics (the
 # default randomisation of configs/plant_bullet.yaml: initialisation error, friction, grip
-# force, mass), none from a scripted outcome; the transfer success rate with its
-# Clopper-Pearson interval. The campaign runner does not choose plants by name yet (it runs the
-# endpoint plant); until it does, the same 200 trials run as the slow test
-# BulletTransfer.DISABLED_SucceedsInAtLeast95PercentOf200SeededTrials (docs/bullet_plant.md:
-# 150 of 200 today, short of the paper's 95 %).
+# force, mass), none from a scripted outcome. The summary's physics.transferred is the transfer
+# success rate with its Clopper-Pearson interval; a failed trial's record says which failure
+# and why (details.physical_failure). The estimator runs in the loop: each record's
+# map_error_percent is the Fig. 14 quantity of that trial (docs/bullet_plant.md).
+# Run: handover campaign configs/campaigns/bullet_transfer.yaml -o out/bullet_transfer
 name: bullet-transfer
 seed: 2026
 plant: bullet

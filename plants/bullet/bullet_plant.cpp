@@ -1,13 +1,16 @@
 #include "plants/bullet/bullet_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "core/random.hpp"
 #include "plants/arm/encoder_observation.hpp"
 #include "plants/arm/impedance_controller.hpp"
 #include "plants/arm/reachability.hpp"
 #include "plants/bullet/contact_mode.hpp"
+#include "plants/bullet/transfer_outcome.hpp"
 
 namespace handover {
 namespace {
@@ -25,6 +28,13 @@ struct PadDrive {
   double since_s = -1e9;
 };
 
+// A hand command the hand acts on at `time_s`, an instant inside its window.
+struct Actuation {
+  int hand = 0;
+  bool shut = false;
+  double time_s = 0.0;
+};
+
 struct BulletState final : PlantState {
   BulletState(const BulletPlantConfig& config, const TrialConditions& conditions)
       : scene(config.physics),
@@ -34,7 +44,8 @@ struct BulletState final : PlantState {
             ArmModel(
                 with_scaled_masses(config.arms.wam2, config.arms.controller.model_mass_scale))},
         noise(conditions.seed, conditions.trial, RandomPurpose::sensor_noise),
-        reader(config.contact_mode, GraspMode::empty) {}
+        reader(config.contact_mode, GraspMode::empty),
+        timing(conditions.seed, conditions.trial, RandomPurpose::command_timing) {}
 
   BulletScene scene;
   std::array<ArmModel, 2> models;             // the plant's own (forward kinematics)
@@ -42,9 +53,11 @@ struct BulletState final : PlantState {
   RandomStream noise;
   ContactModeReader reader;
   BulletTrialPhysics physics;
+  RandomStream timing;
   std::array<PadDrive, 2> pads;
-  size_t commands_issued = 0;
-  long ticks = 0;  // control ticks done: the scene is at ticks · period
+  size_t windows_opened = 0;
+  std::vector<Actuation> due;  // hand commands drawn but not yet acted on
+  long ticks = 0;              // control ticks done: the scene is at ticks · period
 };
 
 JointVector measured_angles(const BulletState& s, int arm) {
@@ -72,15 +85,28 @@ Eigen::Isometry3d pick_up_pose(const Task& task, const ArmModel& wam1) {
   return pose;
 }
 
-void issue_commands(BulletState& s, const Task& task, double now) {
-  while (s.commands_issued < task.commands.size() &&
-         task.commands[s.commands_issued].start_s <= now + kSimultaneous_s) {
-    const HandCommand command = task.commands[s.commands_issued++].command;
+// As each window opens, the hand is given its command at an instant drawn uniformly over the
+// part of the window that leaves the hand its closing time inside it: the grasp (or release)
+// happens within the window, at a step nobody knows in advance, as the PHA model assumes.
+void issue_commands(BulletState& s, const Task& task, double closing_time_s, double now) {
+  while (s.windows_opened < task.commands.size() &&
+         task.commands[s.windows_opened].start_s <= now + kSimultaneous_s) {
+    const CommandWindow& window = task.commands[s.windows_opened++];
+    const HandCommand command = window.command;
     const int hand =
         command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
     const bool shut = command == HandCommand::WAM1_CLOSE || command == HandCommand::WAM2_CLOSE;
-    if (hand == 0 && !shut && s.physics.wam1_stuck_closed) continue;  // the actuator fault
-    if (s.pads[hand].shut != shut) s.pads[hand] = {shut, now};
+    const double latest = std::max(window.duration_s - closing_time_s, 0.0);
+    s.due.push_back({hand, shut, std::max(now, window.start_s + s.timing.uniform(0.0, latest))});
+  }
+  for (auto it = s.due.begin(); it != s.due.end();) {
+    if (it->time_s > now + kSimultaneous_s) {
+      ++it;
+      continue;
+    }
+    const bool stuck = it->hand == 0 && !it->shut && s.physics.wam1_stuck_closed;
+    if (!stuck && s.pads[it->hand].shut != it->shut) s.pads[it->hand] = {it->shut, now};
+    it = s.due.erase(it);
   }
 }
 
@@ -107,7 +133,12 @@ std::vector<std::string> BulletPlant::extra_columns() const {
           "object_qz",           "wam2_encoder_error_m",
           "wam1_friction",       "wam2_friction",
           "wam1_grip_force_N",   "wam2_grip_force_N",
-          "object_mass_kg",      "wam1_stuck_closed"};
+          "object_mass_kg",      "wam1_stuck_closed",
+          "wam1_pads_shut",      "wam2_pads_shut"};
+}
+
+std::optional<TransferOutcome> BulletPlant::physical_outcome(const Trace& trace) const {
+  return transfer_outcome(trace, config_.physics.gravity_m_per_s2);
 }
 
 BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
@@ -176,7 +207,7 @@ void BulletPlant::do_advance(PlantState& plant_state, const Task& task, double t
   const int steps_per_tick = static_cast<int>(std::lround(period / config_.physics.time_step_s));
   while ((s.ticks + 1) * period <= time_s + kSimultaneous_s) {
     const double now = s.ticks * period;
-    issue_commands(s, task, now);
+    issue_commands(s, task, config_.hand.closing_time_s, now);
     drive_pads(s, config_.hand, now);
     for (int arm = 0; arm < 2; ++arm)
       s.scene.set_joint_torques(
@@ -231,7 +262,9 @@ PlantSample BulletPlant::do_sample(PlantState& plant_state, const Task& task) co
                 physics.grip_force_N[0],
                 physics.grip_force_N[1],
                 physics.object_mass_kg,
-                physics.wam1_stuck_closed ? 1.0 : 0.0};
+                physics.wam1_stuck_closed ? 1.0 : 0.0,
+                s.pads[0].shut ? 1.0 : 0.0,
+                s.pads[1].shut ? 1.0 : 0.0};
   return out;
 }
 

@@ -2,7 +2,7 @@
 // The Bullet contact plant ("bullet"): both WAM4 arms as Bullet multibodies under the shared
 // impedance controller at its 500 Hz from encoder readings (quantised, offset per trial), each
 // with a two-pad hand closing and opening over closing_time_s on the task's hand commands
-// (issued at each window's start); the object a rigid box held only by the pads' friction.
+// (at an instant drawn inside each window); the object a rigid box held only by the pads' friction.
 // WAM2's true mode is read from the contacts (contact_mode.hpp), never from the task's outcome
 // table: missed grasps, stuck fingers and slips happen or not by physics, from the trial's
 // drawn conditions and the scenario's cause (bullet_plant_config.hpp).
@@ -37,6 +37,7 @@ class BulletPlant final : public Plant {
   explicit BulletPlant(BulletPlantConfig config);
   std::string name() const override { return "bullet"; }
   std::vector<std::string> extra_columns() const override;
+  std::optional<TransferOutcome> physical_outcome(const Trace& trace) const override;
   const BulletPlantConfig& config() const { return config_; }
 
   // The conditions a trial of this scenario runs under (randomisation, then the cause).

@@ -54,7 +54,10 @@ BulletPlantConfig BulletPlantConfig::read(const ConfigMap& root) {
   pads.pad_half_extents_m = hand.vector3("pad_half_extents_m", kPositive);
   pads.pad_mass_kg = hand.number("pad_mass_kg", kPositive);
   pads.open_gap_m = hand.number("open_gap_m", kPositive);
+  pads.torsional_friction_radius_m = hand.number("torsional_friction_radius_m", kNonNegative);
   config.hand.closing_time_s = hand.number("closing_time_s", kPositive);
+  pads.centring_stiffness_N_per_m = hand.number("centring_stiffness_N_per_m", kNonNegative);
+  pads.centring_damping_N_s_per_m = hand.number("centring_damping_N_s_per_m", kNonNegative);
   hand.reject_unknown_keys();
 
   const ConfigMap object = root.map("object");

@@ -6,6 +6,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <vector>
@@ -31,9 +32,27 @@ struct Hand {
   std::array<int, 2> pad_links = {0, 0};
   std::array<btMultiBodyJointMotor*, 2> pad_motors = {nullptr, nullptr};
   double viscous[kArmJointCount] = {};
+  double centring_stiffness = 0.0, centring_damping = 0.0, grip_force_N = 0.0;
   JointTorques torques_N_m = JointTorques::Zero();
   double normal_force_N = 0.0;
 };
+
+// The linkage's force on the pads: each pad's joint coordinate runs inwards, so the pads'
+// common displacement along the tool's +y is half their difference; the spring pulls it back,
+// half on each pad, with at most the grip force on either (a linkage cannot push harder than
+// its actuator).
+void apply_linkage(Hand& hand) {
+  if (hand.centring_stiffness <= 0.0 && hand.centring_damping <= 0.0) return;
+  btMultiBody& body = *hand.body;
+  const auto [a, b] = hand.pad_links;
+  const double offset = 0.5 * (body.getJointPos(b) - body.getJointPos(a));
+  const double rate = 0.5 * (body.getJointVel(b) - body.getJointVel(a));
+  const double force =
+      std::clamp(0.5 * (hand.centring_stiffness * offset + hand.centring_damping * rate),
+                 -hand.grip_force_N, hand.grip_force_N);
+  body.addJointTorque(a, force);
+  body.addJointTorque(b, -force);
+}
 
 }  // namespace
 
@@ -109,6 +128,9 @@ struct BulletScene::World {
   }
 
   void finish_hand(Hand& hand, const HandSettings& settings) {
+    hand.centring_stiffness = settings.centring_stiffness_N_per_m;
+    hand.centring_damping = settings.centring_damping_N_s_per_m;
+    hand.grip_force_N = settings.grip_force_N;
     btMultiBody* body = hand.body;
     body->setCanSleep(false);
     body->setHasSelfCollision(false);
@@ -121,6 +143,9 @@ struct BulletScene::World {
       auto collider = std::make_unique<btMultiBodyLinkCollider>(body, hand.pad_links[side]);
       collider->setCollisionShape(box(settings.pad_half_extents_m));
       collider->setFriction(settings.friction);
+      // Bullet's torsional coefficient of a pair is s_pad f_object + s_object f_pad; the
+      // object's f is 1 and its s 0, so this is the pair's μ r.
+      collider->setSpinningFriction(settings.friction * settings.torsional_friction_radius_m);
       collider->setUserIndex(static_cast<int>(hands.size()));
       world.addCollisionObject(collider.get(), kPadGroup, kObjectGroup);
       body->getLink(hand.pad_links[side]).m_collider = collider.get();
@@ -249,8 +274,10 @@ void BulletScene::set_pad_target(int hand, double closure_m, double closure_rate
   }
 }
 
-void BulletScene::set_grip_force(int hand, double force_N) {
-  for (btMultiBodyJointMotor* motor : world_->hand(hand).pad_motors)
+void BulletScene::set_grip_force(int index, double force_N) {
+  Hand& hand = world_->hand(index);
+  hand.grip_force_N = force_N;
+  for (btMultiBodyJointMotor* motor : hand.pad_motors)
     motor->setMaxAppliedImpulse(force_N * world_->physics.time_step_s);
 }
 
@@ -260,6 +287,7 @@ void BulletScene::step() {
     for (int j = 0; j < hand.arm_joints; ++j)
       hand.body->addJointTorque(j,
                                 hand.torques_N_m(j) - hand.viscous[j] * hand.body->getJointVel(j));
+  for (Hand& hand : w.hands) apply_linkage(hand);
   w.world.stepSimulation(w.physics.time_step_s, 0, w.physics.time_step_s);
   w.time_s += w.physics.time_step_s;
   for (Hand& hand : w.hands) hand.normal_force_N = 0.0;

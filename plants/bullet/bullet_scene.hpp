@@ -32,6 +32,16 @@ struct HandSettings {
   double open_gap_m = 0.12;    // between the pads' faces when open
   double grip_force_N = 40.0;  // each pad's actuator force limit
   double friction = 0.8;       // pad-object Coulomb coefficient
+  // A pad presses a patch, not a point: the friction torque about its normal is at most
+  // μ · this radius · the normal force (2/3 of a uniformly pressed disc's radius). Bullet
+  // spreads a pad's normal force over its contact points arbitrarily, often all on one
+  // corner, so without it the patch's torsional grip would be left to chance.
+  double torsional_friction_radius_m = 0.013;
+  // The parallel gripper's linkage: a spring-damper that keeps the pads symmetric about the
+  // grasp point (a pad displaced with the other pushes back), so the pads centre what they
+  // close on instead of leaving it wherever the first pad pushed it.
+  double centring_stiffness_N_per_m = 0.0;
+  double centring_damping_N_s_per_m = 0.0;
 };
 
 struct ObjectSettings {

@@ -1,5 +1,6 @@
 #include "plants/bullet/transfer_outcome.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -14,18 +15,17 @@ std::string format(const char* pattern, double a, double b) {
 
 }  // namespace
 
-TransferOutcome transfer_outcome(const Trace& trace, const Task& task, double gravity_m_per_s2) {
-  double release_s = -1.0;
-  for (const CommandWindow& window : task.commands)
-    if (window.command == HandCommand::WAM2_OPEN) release_s = window.start_s;
-  if (release_s < 0.0 || trace.samples.empty())
-    throw std::invalid_argument("transfer outcome: needs a trace and a task with WAM2-OPEN");
-  size_t last = 0;  // the last row before WAM2 is told to let go
-  bool ever_both = false;
-  for (size_t i = 0; i < trace.samples.size() && trace.samples[i].time_s < release_s; ++i) {
-    last = i;
-    ever_both = ever_both || trace.samples[i].mode == GraspMode::both;
-  }
+TransferOutcome transfer_outcome(const Trace& trace, double gravity_m_per_s2) {
+  const auto release =
+      std::find_if(trace.samples.begin(), trace.samples.end(),
+                   [](const TraceSample& s) { return s.command == HandCommand::WAM2_OPEN; });
+  if (release == trace.samples.begin() || release == trace.samples.end())
+    throw std::invalid_argument(
+        "transfer outcome: the trace has no WAM2-OPEN after its first sample");
+  const size_t last = static_cast<size_t>(release - trace.samples.begin()) - 1;  // before it
+  const bool ever_both = std::any_of(trace.samples.begin(), release, [](const TraceSample& s) {
+    return s.mode == GraspMode::both;
+  });
   TransferOutcome outcome;
   const GraspMode mode = trace.samples[last].mode.value_or(GraspMode::empty);
   const auto column = [&](const std::string& name) {

@@ -1,9 +1,12 @@
-// The Bullet plant as a Plant: the same seed gives the same trace, and in each scenario of the
-// task file the mode read from the contacts follows the scenario's expected sequence (its
-// outcome table applied at each command window's start), except within kTransitionAllowance_s
-// after each expected change: the hand's closing time, the debounce, and 0.4 s for an object to
-// slide out of the pads.
+// The Bullet plant as a Plant: the same seed gives the same trace; each hand acts on its
+// command at an instant inside the command's window that leaves it its closing time; and in
+// each scenario of the task file the mode read from the contacts follows the scenario's
+// expected sequence (its outcome table applied where the hand acts), except within an
+// allowance after each expected change: the hand's closing time, the debounce, and 0.4 s for
+// an object to slide out of the pads.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "plants/bullet/bullet_plant.hpp"
 
@@ -35,21 +38,64 @@ TEST(BulletPlant, SameSeedSameTraceOtherSeedOtherTrace) {
   EXPECT_NE(first.extra_values, other.extra_values);
 }
 
+// When the trace first shows the hand's pads driven to `shut` at or after `from_s` (the
+// actuator's state is sampled every 0.1 s, so the hand acted up to one period before).
+double acted_at(const Trace& trace, int hand, bool shut, double from_s) {
+  const int column = trace.extra_column(hand == 0 ? "wam1_pads_shut" : "wam2_pads_shut");
+  for (size_t i = 0; i < trace.samples.size(); ++i)
+    if (trace.samples[i].time_s >= from_s && (trace.extra(i, column) > 0.5) == shut)
+      return trace.samples[i].time_s;
+  return trace.samples.back().time_s;
+}
+
+bool opens_or_closes(HandCommand command, int& hand) {
+  hand = command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
+  return command == HandCommand::WAM1_CLOSE || command == HandCommand::WAM2_CLOSE;
+}
+
+TEST(BulletPlant, EachHandActsInsideItsWindowLeavingItsClosingTime) {
+  const BulletPlantConfig& config = plant().config();
+  const double period = config.arms.sample_period_s;
+  std::vector<double> delays;
+  for (uint64_t trial = 0; trial < 6; ++trial) {
+    const Task t = task("transfer");
+    const Trace trace = simulate(plant(), t, {2.05, 3, trial}, period);
+    for (const CommandWindow& window : t.commands) {
+      int hand = 0;
+      const bool shut = opens_or_closes(window.command, hand);
+      const double acted = acted_at(trace, hand, shut, window.start_s);
+      EXPECT_LE(acted, window.start_s + window.duration_s - config.hand.closing_time_s + period)
+          << to_string(window.command) << " trial " << trial;
+      delays.push_back(acted - window.start_s);
+    }
+  }
+  // Drawn, not fixed: 24 instants over the 0.5 s that each window leaves.
+  EXPECT_GT(*std::max_element(delays.begin(), delays.end()) -
+                *std::min_element(delays.begin(), delays.end()),
+            0.25);
+}
+
 class BulletScenario : public testing::TestWithParam<std::string> {};
 
 TEST_P(BulletScenario, ContactModeFollowsTheExpectedSequence) {
   const Task t = task(GetParam());
   const BulletPlantConfig& config = plant().config();
   const double allowance_s = config.hand.closing_time_s + config.contact_mode.debounce_s + 0.4;
-  const Trace trace = simulate(plant(), t, {2.05, 1, 0}, config.arms.sample_period_s);
+  const double period = config.arms.sample_period_s;
+  const Trace trace = simulate(plant(), t, {2.05, 1, 0}, period);
   int checked = 0;
   for (const TraceSample& sample : trace.samples) {
     GraspMode expected = t.initial_mode;
     bool near_change = false;
     for (const CommandWindow& window : t.commands) {
       if (window.start_s > sample.time_s) break;
+      int hand = 0;
+      const bool shut = opens_or_closes(window.command, hand);
+      const double acted = acted_at(trace, hand, shut, window.start_s) - period;
       const GraspMode next = t.outcomes.after(window.command, expected);
-      if (next != expected && sample.time_s < window.start_s + allowance_s) near_change = true;
+      if (next == expected) continue;
+      if (sample.time_s < acted) continue;  // the hand has not acted yet
+      if (sample.time_s < acted + allowance_s) near_change = true;
       expected = next;
     }
     if (near_change) continue;
@@ -57,7 +103,9 @@ TEST_P(BulletScenario, ContactModeFollowsTheExpectedSequence) {
     ASSERT_TRUE(sample.mode.has_value());
     EXPECT_EQ(*sample.mode, expected) << GetParam() << " at " << sample.time_s << " s";
   }
-  EXPECT_GT(checked, static_cast<int>(trace.samples.size()) - 40);
+  // At most (allowance + one period) / period samples skipped per change; transfer has three.
+  const int per_change = static_cast<int>(std::ceil((allowance_s + period) / period)) + 1;
+  EXPECT_GE(checked, static_cast<int>(trace.samples.size()) - 3 * per_change);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, BulletScenario,

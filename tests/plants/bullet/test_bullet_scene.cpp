@@ -17,6 +17,9 @@ Wam4Parameters wam2() { return TwoArmPlantConfig::load(kConfigDir + "/plant_arm.
 PhysicsSettings shipped_physics() {
   return BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml").physics;
 }
+HandSettings shipped_hand() {
+  return BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml").hand.pads;
+}
 
 TEST(BulletScene, ToolPoseMatchesTheDhForwardKinematics) {
   const Wam4Parameters arm = wam2();
@@ -65,38 +68,119 @@ TEST(BulletScene, FreeFallMatchesHalfGTSquared) {
 }
 
 // A fixed hand with the object's faces against its pads at t = 0, pads pushing at their force
-// limit; returns how far the object slides down over the 5 s after the grip has settled
-// (0.5 s: the first steps let it sink a few millimetres while contact and friction build up).
-double slip_over_five_seconds(double friction, double grip_force_N, const ObjectSettings& object) {
-  const PhysicsSettings physics = shipped_physics();
-  BulletScene scene(physics);
+// limit, the object's centre `grasp_offset_m` along the tool's x from the pads' centre (a
+// gravity torque about the pads' normal). How far the object slides down and how far it turns
+// over the 5 s after the grip has settled (0.5 s: the first steps let it sink a few
+// millimetres while contact and friction build up).
+struct Hold {
+  double slip_m = 0.0;
+  double turn_rad = 0.0;
+};
+Hold hold_over_five_seconds(const HandSettings& settings, const ObjectSettings& object,
+                            double grasp_offset_m = 0.0) {
+  BulletScene scene(shipped_physics());
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
   tool.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
-  HandSettings hand;
-  hand.friction = friction;
-  hand.grip_force_N = grip_force_N;
+  HandSettings hand = settings;
   hand.open_gap_m = 2.0 * object.half_extents_m.y();  // the pads start on the faces
   scene.add_fixed_hand(tool, hand);
-  scene.add_object(tool, object);
+  Eigen::Isometry3d start = tool;
+  start.translation().x() += grasp_offset_m;
+  scene.add_object(start, object);
   scene.set_pad_target(0, 0.01, 0.0);  // past the faces: the force limit holds the pads on
-  double z_start = 0.0;
+  Eigen::Isometry3d settled = start;
   while (scene.time_s() < 5.5 - 1e-9) {
     scene.step();
-    if (std::abs(scene.time_s() - 0.5) < 1e-9) z_start = scene.object_pose().translation().z();
+    if (std::abs(scene.time_s() - 0.5) < 1e-9) settled = scene.object_pose();
   }
-  return z_start - scene.object_pose().translation().z();
+  const Eigen::Isometry3d end = scene.object_pose();
+  return {settled.translation().z() - end.translation().z(),
+          Eigen::AngleAxisd(settled.linear().transpose() * end.linear()).angle()};
+}
+
+HandSettings gripping(double friction, double grip_force_N) {
+  HandSettings hand = shipped_hand();
+  hand.friction = friction;
+  hand.grip_force_N = grip_force_N;
+  return hand;
 }
 
 TEST(BulletScene, TwoPadsHoldAboveTheFrictionLimitAndSlipBelowIt) {
   const ObjectSettings object;  // 2.05 kg
-  const PhysicsSettings physics = shipped_physics();
+  const double weight = object.mass_kg * shipped_physics().gravity_m_per_s2;
   const double friction = 0.8;
   // The holding limit μ F = m g / 2, with 60 % to spare at the nominal friction.
-  const double grip = 1.6 * object.mass_kg * physics.gravity_m_per_s2 / (2.0 * friction);
-  EXPECT_LT(slip_over_five_seconds(friction, grip, object), 1e-3);
+  const double grip = 1.6 * weight / (2.0 * friction);
+  EXPECT_LT(hold_over_five_seconds(gripping(friction, grip), object).slip_m, 1e-3);
   // Half the friction: μ F = 0.8 m g / 2, below the limit.
-  ASSERT_LT(0.5 * friction * grip, object.mass_kg * physics.gravity_m_per_s2 / 2.0);
-  EXPECT_GT(slip_over_five_seconds(0.5 * friction, grip, object), 0.02);
+  ASSERT_LT(0.5 * friction * grip, weight / 2.0);
+  EXPECT_GT(hold_over_five_seconds(gripping(0.5 * friction, grip), object).slip_m, 0.02);
+}
+
+// Bullet puts a pad's normal force on its contact points as its iterations happen to leave
+// it, often all on one corner; the hold must not depend on the pad's size (without torsional
+// friction, a 4 × 4 cm pad dropped the object that 3 × 4 cm pads held).
+TEST(BulletScene, TheHoldDoesNotDependOnThePadsSize) {
+  const ObjectSettings object;
+  const double grip = 1.6 * object.mass_kg * shipped_physics().gravity_m_per_s2 / (2.0 * 0.8);
+  for (const Eigen::Vector3d& half_extents :
+       {Eigen::Vector3d(0.015, 0.005, 0.02), Eigen::Vector3d(0.02, 0.005, 0.02),
+        Eigen::Vector3d(0.02, 0.003, 0.025), Eigen::Vector3d(0.01, 0.005, 0.01),
+        Eigen::Vector3d(0.025, 0.005, 0.04)}) {
+    HandSettings hand = gripping(0.8, grip);
+    hand.pad_half_extents_m = half_extents;
+    EXPECT_LT(hold_over_five_seconds(hand, object).slip_m, 1e-3) << half_extents.transpose();
+  }
+}
+
+// Held 2 cm off its centre, the object's weight turns it about the pads' normal with m g d;
+// the pads resist with up to 2 μ r F. At 60 % of that it stays put.
+TEST(BulletScene, TwoPadsHoldAnObjectGraspedOffItsCentre) {
+  const ObjectSettings object;
+  const double weight = object.mass_kg * shipped_physics().gravity_m_per_s2;
+  const HandSettings hand = shipped_hand();
+  const double offset = 0.02;
+  const double grip = weight * offset / (0.6 * 2.0 * 0.8 * hand.torsional_friction_radius_m);
+  ASSERT_GT(0.8 * grip, weight);  // the weight itself is well inside the friction limit
+  const Hold hold = hold_over_five_seconds(gripping(0.8, grip), object, offset);
+  EXPECT_LT(hold.turn_rad, 1.0 * M_PI / 180.0);
+  EXPECT_LT(hold.slip_m, 1e-3);
+}
+
+// A fixed hand holding the object with its pad axis tilted by `tilt_rad` from level: gravity
+// pulls pads and object along the axis with (m + 2 m_pad) g sin(tilt). Returns the object's
+// offset from the grasp point along the axis after 3 s.
+double offset_on_a_tilted_axis(double tilt_rad, const HandSettings& settings) {
+  const ObjectSettings object;
+  BulletScene scene(shipped_physics());
+  Eigen::Isometry3d tool(Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitX()));
+  tool.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
+  HandSettings hand = settings;
+  hand.friction = 0.8;
+  hand.grip_force_N = 70.0;
+  hand.open_gap_m = 2.0 * object.half_extents_m.y();
+  scene.add_fixed_hand(tool, hand);
+  scene.add_object(tool, object);
+  scene.set_pad_target(0, 0.01, 0.0);
+  while (scene.time_s() < 3.0 - 1e-9) scene.step();
+  return (tool.inverse() * scene.object_pose().translation()).y();
+}
+
+// The linkage is a spring on the pads' common displacement: the tilted load settles at
+// load / stiffness off centre. Without it the pads, both at their force limit, hold the object
+// in neutral balance and it slides down the axis until a pad reaches its target (1 cm past the
+// face it started on).
+TEST(BulletScene, PadLinkageHoldsTheObjectOffCentreByLoadOverStiffness) {
+  const HandSettings hand = shipped_hand();
+  ASSERT_GT(hand.centring_stiffness_N_per_m, 0.0);
+  const double tilt = 5.0 * M_PI / 180.0;
+  const double load = (ObjectSettings{}.mass_kg + 2.0 * hand.pad_mass_kg) *
+                      shipped_physics().gravity_m_per_s2 * std::sin(tilt);
+  const double expected = load / hand.centring_stiffness_N_per_m;
+  EXPECT_NEAR(std::abs(offset_on_a_tilted_axis(tilt, hand)), expected, 0.15 * expected);
+  HandSettings unlinked = hand;
+  unlinked.centring_stiffness_N_per_m = unlinked.centring_damping_N_s_per_m = 0.0;
+  EXPECT_GT(std::abs(offset_on_a_tilted_axis(tilt, unlinked)), 0.005);
 }
 
 }  // namespace

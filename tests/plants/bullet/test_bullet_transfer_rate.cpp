@@ -1,16 +1,13 @@
 // The scripted transfer on the Bullet plant under the default randomisation (configs/
-// plant_bullet.yaml) in 200 seeded trials: as the paper's hardware, it should succeed in at
-// least 95 %; each failure is printed with its physical cause. Disabled because it does not
-// yet: 150 of 200 (docs/bullet_plant.md, "Transfer success rate"); run it with
-// --gtest_also_run_disabled_tests. Also the outcome reader on the three failure scenarios,
-// whose causes are known.
+// plant_bullet.yaml) in 200 seeded trials: as the paper's hardware, it succeeds in at least
+// 95 %; each failure is printed with its physical cause. Also the outcome reader on the three
+// failure scenarios, whose causes are known.
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
 
 #include <cstdio>
 
 #include "plants/bullet/bullet_plant.hpp"
-#include "plants/bullet/transfer_outcome.hpp"
 #include "properties/statistics.hpp"
 
 namespace handover {
@@ -18,7 +15,7 @@ namespace {
 
 const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
-TEST(BulletTransfer, DISABLED_SucceedsInAtLeast95PercentOf200SeededTrials) {
+TEST(BulletTransfer, SucceedsInAtLeast95PercentOf200SeededTrials) {
   const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
   const Task task = TaskConfig::load(kConfigDir + "/task_bullet.yaml").task("transfer");
   constexpr int kTrials = 200;
@@ -26,7 +23,7 @@ TEST(BulletTransfer, DISABLED_SucceedsInAtLeast95PercentOf200SeededTrials) {
   tbb::parallel_for(0, kTrials, [&](int trial) {
     const Trace trace = simulate(plant, task, {2.05, 2026, static_cast<uint64_t>(trial)},
                                  plant.config().arms.sample_period_s);
-    outcomes[trial] = transfer_outcome(trace, task, plant.config().physics.gravity_m_per_s2);
+    outcomes[trial] = *plant.physical_outcome(trace);
   });
   int successes = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
@@ -47,8 +44,7 @@ TEST(BulletTransfer, FailureScenariosAreReadWithTheirCauses) {
   for (const std::string scenario : {"missed", "stuck", "slipped"}) {
     const Task task = tasks.task(scenario);
     const Trace trace = simulate(plant, task, {2.05, 1, 0}, plant.config().arms.sample_period_s);
-    const TransferOutcome outcome =
-        transfer_outcome(trace, task, plant.config().physics.gravity_m_per_s2);
+    const TransferOutcome outcome = *plant.physical_outcome(trace);
     EXPECT_FALSE(outcome.transferred) << scenario;
     EXPECT_EQ(outcome.failure, scenario) << outcome.cause;
     std::printf("%s: %s\n", scenario.c_str(), outcome.cause.c_str());
