@@ -26,7 +26,7 @@ struct TrialConditions {
 // rather than from the task's outcome table: handed over or not, and if not why.
 struct TransferOutcome {
   bool transferred = false;  // WAM2 alone carried the object when its WAM2-OPEN window opened
-  std::string failure;       // "missed", "stuck", "slipped"; empty when transferred
+  std::string failure;       // "missed", "dropped", "stuck", "slipped"; empty when transferred
   std::string cause;         // the physical reason, with its numbers
 };
 

@@ -11,6 +11,7 @@
 #include "plants/arm/reachability.hpp"
 #include "plants/bullet/contact_mode.hpp"
 #include "plants/bullet/transfer_outcome.hpp"
+#include "plants/true_state.hpp"
 
 namespace handover {
 namespace {
@@ -126,19 +127,22 @@ void drive_pads(BulletState& s, const BulletHandConfig& hand, double now) {
 BulletPlant::BulletPlant(BulletPlantConfig config) : config_(std::move(config)) {}
 
 std::vector<std::string> BulletPlant::extra_columns() const {
-  return {"wam1_normal_force_N", "wam2_normal_force_N",
-          "object_x_m",          "object_y_m",
-          "object_z_m",          "object_qw",
-          "object_qx",           "object_qy",
-          "object_qz",           "wam2_encoder_error_m",
-          "wam1_friction",       "wam2_friction",
-          "wam1_grip_force_N",   "wam2_grip_force_N",
-          "object_mass_kg",      "wam1_stuck_closed",
-          "wam1_pads_shut",      "wam2_pads_shut"};
+  std::vector<std::string> columns = {"wam1_normal_force_N", "wam2_normal_force_N",
+                                      "object_x_m",          "object_y_m",
+                                      "object_z_m",          "object_qw",
+                                      "object_qx",           "object_qy",
+                                      "object_qz",           "wam2_encoder_error_m",
+                                      "wam1_friction",       "wam2_friction",
+                                      "wam1_grip_force_N",   "wam2_grip_force_N",
+                                      "object_mass_kg",      "wam1_stuck_closed",
+                                      "wam1_pads_shut",      "wam2_pads_shut"};
+  columns.insert(columns.end(), true_state_columns().begin(), true_state_columns().end());
+  return columns;
 }
 
 std::optional<TransferOutcome> BulletPlant::physical_outcome(const Trace& trace) const {
-  return transfer_outcome(trace, config_.physics.gravity_m_per_s2);
+  return transfer_outcome(trace, config_.physics.gravity_m_per_s2,
+                          config_.contact_mode.normal_force_threshold_N);
 }
 
 BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
@@ -265,6 +269,10 @@ PlantSample BulletPlant::do_sample(PlantState& plant_state, const Task& task) co
                 physics.wam1_stuck_closed ? 1.0 : 0.0,
                 s.pads[0].shut ? 1.0 : 0.0,
                 s.pads[1].shut ? 1.0 : 0.0};
+  append_true_state(
+      truth.tool_position_m[1],
+      s.models[1].position_jacobian(truth.joint_angles_rad[1]) * s.scene.joint_rates_rad_per_s(1),
+      out.extras);
   return out;
 }
 

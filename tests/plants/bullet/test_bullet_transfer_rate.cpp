@@ -51,5 +51,19 @@ TEST(BulletTransfer, FailureScenariosAreReadWithTheirCauses) {
   }
 }
 
+// With 5 N per pad WAM1 cannot lift the 2 kg object (μ F ≤ 5 N < m g / 2): it stays behind
+// on the table, and the reader says so instead of blaming WAM2's hand.
+TEST(BulletTransfer, AnObjectWam1CannotLiftIsReadAsDropped) {
+  BulletPlantConfig config = BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml");
+  config.randomisation.grip_force_low_N = config.randomisation.grip_force_high_N = 5.0;
+  const BulletPlant plant(config);
+  const Task task = TaskConfig::load(kConfigDir + "/task_bullet.yaml").task("transfer");
+  const Trace trace = simulate(plant, task, {2.05, 1, 0}, config.arms.sample_period_s);
+  const TransferOutcome outcome = *plant.physical_outcome(trace);
+  EXPECT_EQ(outcome.failure, "dropped") << outcome.cause;
+  EXPECT_NE(outcome.cause.find(" < m g / 2"), std::string::npos) << outcome.cause;
+  std::printf("dropped: %s\n", outcome.cause.c_str());
+}
+
 }  // namespace
 }  // namespace handover
