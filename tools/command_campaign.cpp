@@ -2,8 +2,11 @@
 // property suites, with each property's success probability and its confidence interval; or one
 // of its trials alone (--trial), as a counterexample's reproduce command runs it. Under mpirun or
 // srun (built with MPI) the campaign's trials are spread over the processes; rank 0 reports.
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "core/atomic_file.hpp"
 #include "core/shipped_config.hpp"
@@ -13,6 +16,7 @@
 #include "properties/counterexample.hpp"
 #include "properties/distributed_campaign.hpp"
 #include "properties/fig14.hpp"
+#include "properties/statistics.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
@@ -29,7 +33,8 @@ struct CampaignCommandOptions {
   FalsificationOptions falsification;
 };
 
-TrialParameters with_overrides(TrialParameters parameters, const std::vector<std::string>& overrides) {
+TrialParameters with_overrides(TrialParameters parameters,
+                               const std::vector<std::string>& overrides) {
   for (const std::string& item : overrides) {
     const size_t equals = item.find('=');
     if (equals == std::string::npos)
@@ -109,10 +114,35 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
   file.commit();
   std::cout << "Falsifying " << found.property << " on trial " << trial << " over";
   for (const std::string& name : found.varied) std::cout << ' ' << name;
-  std::cout << ": lowest robustness " << found.robustness << " in " << found.evaluations << " runs ("
-            << (found.robustness < 0.0 ? "falsified" : "not falsified") << ") at:";
+  std::cout << ": lowest robustness " << found.robustness << " in " << found.evaluations
+            << " runs (" << (found.robustness < 0.0 ? "falsified" : "not falsified") << ") at:";
   for (const auto& [name, value] : found.parameters) std::cout << ' ' << name << '=' << value;
-  std::cout << "\nReproduce: " << found.reproduce << "\nDetails in " << o.output << "/falsification.json.\n";
+  std::cout << "\nReproduce: " << found.reproduce << "\nDetails in " << o.output
+            << "/falsification.json.\n";
+}
+
+// The Fig. 14 quantity over the trials the estimates use (a sequential test discards later
+// ones), per scenario: the percentage of steps whose MAP mode differs from the true mode, its
+// mean and Student-t interval.
+void report_map_error(const std::vector<TrialRecord>& records, uint64_t trials, double confidence) {
+  std::map<std::string, std::vector<double>> errors;
+  for (const TrialRecord& record : records)
+    if (record.index < trials)
+      errors[record.outcome.details["scenario"].get<std::string>()].push_back(
+          record.outcome.details["map_error_percent"].get<double>());
+  std::cout << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
+            << " % Student-t interval (clipped at 0)\n";
+  for (const auto& [scenario, values] : errors) {
+    char line[160];
+    if (values.size() < 2) {
+      std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(), values[0]);
+    } else {
+      const MeanInterval m = mean_confidence_interval(values, confidence);
+      std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%zu trials)\n",
+                    scenario.c_str(), m.mean, std::max(m.lower, 0.0), m.upper, values.size());
+    }
+    std::cout << line;
+  }
 }
 
 void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandOptions& o,
@@ -129,8 +159,9 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
       processes.run(options, [&](uint64_t trial) { return campaign(trial, failures); });
   if (!summary) return;  // not rank 0, which reports
   std::cout << summary->BriefReport();
-  const auto counterexample = worst_counterexample(
-      campaign, recover_trial_log(o.output + "/trials.jsonl"), campaign.config().shrink);
+  const std::vector<TrialRecord> records = recover_trial_log(o.output + "/trials.jsonl");
+  report_map_error(records, summary->trials, campaign.config().confidence);
+  const auto counterexample = worst_counterexample(campaign, records, campaign.config().shrink);
   if (!counterexample) {
     std::cout << "No trial failed.\n";
     return;
@@ -142,7 +173,8 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
             << counterexample->scenario << ") fails " << counterexample->property;
   if (counterexample->robustness) std::cout << " with robustness " << *counterexample->robustness;
   std::cout << "; shrunk in " << counterexample->evaluations << " runs to:";
-  for (const auto& [name, value] : counterexample->minimal) std::cout << ' ' << name << '=' << value;
+  for (const auto& [name, value] : counterexample->minimal)
+    std::cout << ' ' << name << '=' << value;
   std::cout << "\nReproduce: " << counterexample->reproduce << "\nFailing traces in " << failures
             << "/, details in " << o.output << "/counterexample.json.\n";
 }
@@ -152,26 +184,34 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
 void add_campaign_command(CLI::App& app) {
   auto options = std::make_shared<CampaignCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "campaign", "Run a Monte-Carlo campaign of hand-over trials with faults against property suites");
-  command->add_option("campaign", options->file, "Campaign YAML (see configs/campaigns/)")->required();
-  command->add_option("-o,--output", options->output,
-                      "Output directory: trials.jsonl, summary.json, failures/ (rerun to resume)")
+      "campaign",
+      "Run a Monte-Carlo campaign of hand-over trials with faults against property suites");
+  command->add_option("campaign", options->file, "Campaign YAML (see configs/campaigns/)")
+      ->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "Output directory: trials.jsonl, summary.json, failures/ (rerun to resume)")
       ->capture_default_str();
-  command->add_option("--threads", options->threads, "Worker threads (0: all cores), per process under MPI")
+  command
+      ->add_option("--threads", options->threads,
+                   "Worker threads (0: all cores), per process under MPI")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   command->add_option("--trial", options->trial, "Run only this trial and print its verdicts");
-  command->add_option("--set", options->overrides, "With --trial: change a drawn parameter (name=value)");
+  command->add_option("--set", options->overrides,
+                      "With --trial: change a drawn parameter (name=value)");
   command->add_option("--trace", options->trace, "With --trial: write the trial's trace here");
   command->add_option("--falsify", options->falsify,
                       "Search the parameters' ranges for the lowest robustness of this property "
                       "(suite.property) on trial --trial (default 0); writes falsification.json");
-  command->add_option("--samples", options->falsification.samples,
-                      "With --falsify: uniform draws over the box before the local search")
+  command
+      ->add_option("--samples", options->falsification.samples,
+                   "With --falsify: uniform draws over the box before the local search")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  command->add_option("--evaluations", options->falsification.max_evaluations,
-                      "With --falsify: runs in all")
+  command
+      ->add_option("--evaluations", options->falsification.max_evaluations,
+                   "With --falsify: runs in all")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
   command->callback([options] {
@@ -179,8 +219,9 @@ void add_campaign_command(CLI::App& app) {
     const ConfigMap root = ConfigMap::load_file(options->file);
     const bool fig14 = root.has("kind") && root.text("kind") == "fig14";
     if (processes.size() > 1 && (fig14 || options->trial || !options->falsify.empty()))
-      throw std::invalid_argument("a Fig. 14 campaign, a single --trial or --falsify runs in one "
-                                  "process; start it without mpirun or srun");
+      throw std::invalid_argument(
+          "a Fig. 14 campaign, a single --trial or --falsify runs in one "
+          "process; start it without mpirun or srun");
     if (fig14) return run_fig14_campaign(root, *options);
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
     if (!options->falsify.empty()) return run_falsification(campaign, *options);

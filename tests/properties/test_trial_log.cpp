@@ -67,5 +67,19 @@ TEST(TrialLog, MalformedOrDuplicateLinesNameTheLine) {
   }
 }
 
+// outcome.<name> verdicts say which way a trial ended: a false one is not a failure.
+TEST(TrialLog, OnlyRequirementsFailATrial) {
+  TrialOutcome delivered;
+  delivered.verdicts = {
+      {"outcome.delivered", true}, {"outcome.dropped", false}, {"task.safe", true}};
+  EXPECT_FALSE(any_requirement_failed(delivered));
+  TrialOutcome unsafe = delivered;
+  unsafe.verdicts["task.safe"] = false;
+  EXPECT_TRUE(any_requirement_failed(unsafe));
+  EXPECT_TRUE(is_indicator("outcome.unsafe"));
+  EXPECT_FALSE(is_indicator("physics.transferred"));
+  EXPECT_FALSE(is_indicator("task.outcome.x"));
+}
+
 }  // namespace
 }  // namespace handover
