@@ -141,6 +141,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     if (delayed) s.command = task.command_at(t);
     trace.samples.push_back(s);
     for (size_t c : columns.kept) trace.extra_values.push_back(sample.extras[c]);
+    if (options.on_sample) options.on_sample(*state);
   };
   auto after_estimate = [&](double time_s) {
     const EstimateStep& e = estimator->estimate();

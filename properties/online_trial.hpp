@@ -2,6 +2,7 @@
 // One trial with the estimator in the loop: the plant runs the task, the estimator steps at
 // its own rate on what WAM2 would have (its observations, both set points, the hand commands;
 // never the plant's truth), and the task executive branches on the estimate.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ struct OnlineTrialOptions {
   // An actuation fault: the plant acts on every hand command this many seconds after the
   // estimator and the executive believe it was given (the trace records the believed commands).
   double command_delay_s = 0.0;
+  // Called with the plant's state after each sample is recorded (at the sample's time), to
+  // look at what the trace does not keep (a debug view's frames); it must not change the state.
+  std::function<void(const PlantState&)> on_sample;
 };
 
 struct OnlineTrial {

@@ -8,6 +8,7 @@ add_executable(handover
   command_fig14.cpp
   command_import.cpp
   command_plot.cpp
+  command_plot_frames.cpp
   command_simulate.cpp
   plot_script.cpp
   run_process.cpp

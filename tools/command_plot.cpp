@@ -26,11 +26,6 @@ struct PlotJob {
 
 std::string extension(const std::string& path) { return fs::path(path).extension().string(); }
 
-void require_file(const std::string& path) {
-  if (!fs::exists(path)) throw std::runtime_error("input '" + path + "' does not exist");
-  if (!fs::is_regular_file(path)) throw std::runtime_error("input '" + path + "' is not a file");
-}
-
 PlotJob campaign_job(const std::vector<std::string>& inputs) {
   if (inputs.size() != 2) throw std::runtime_error("plot campaign takes one directory");
   const std::string& directory = inputs[1];
@@ -46,7 +41,7 @@ PlotJob campaign_job(const std::vector<std::string>& inputs) {
 // estimates CSV, or one or more fig14 JSON files.
 PlotJob plan_job(const std::vector<std::string>& inputs) {
   if (inputs.front() == "campaign") return campaign_job(inputs);
-  for (const std::string& input : inputs) require_file(input);
+  for (const std::string& input : inputs) require_input_file(input);
   const std::string kind = extension(inputs.front());
   for (const std::string& input : inputs)
     if (extension(input) != kind)

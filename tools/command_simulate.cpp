@@ -2,10 +2,12 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.hpp"
 #include "core/shipped_config.hpp"
 #include "core/task.hpp"
+#include "plants/bullet/bullet_frames.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/online_trial.hpp"
 #include "tools/commands.hpp"
@@ -25,6 +27,7 @@ struct SimulateOptions {
   std::string policy;
   int k = 20;
   std::string output;
+  std::string frames;
 };
 
 std::string format_seconds(double seconds) {
@@ -71,6 +74,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
                        ") are dropped")
          << ".";
   text << " Trace (with the online estimate) written to " << o.output << ".";
+  if (!o.frames.empty()) text << " Frames written to " << o.frames << ".";
   return text.str();
 }
 
@@ -106,8 +110,17 @@ void add_simulate_command(CLI::App& app) {
                       "Task executive: scripted or estimate-driven (default: the task file's)")
       ->check(CLI::IsMember({"scripted", "estimate-driven"}));
   command->add_option("-o,--output", options->output, "Trace CSV to write")->required();
+  command->add_option("--frames", options->frames,
+                      "Also write the scene at every sample (boxes, arm chains, true mode) as "
+                      "JSON, for handover plot-frames (bullet plant only)");
   command->callback([options] {
     check_writable(options->output);
+    if (!options->frames.empty()) {
+      if (options->plant != "bullet")
+        throw std::runtime_error("--frames: only the bullet plant has a scene to draw, not the " +
+                                 options->plant + " plant");
+      check_writable(options->frames);
+    }
     Task task = TaskConfig::load(options->task).task(options->scenario);
     if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);
@@ -115,10 +128,15 @@ void add_simulate_command(CLI::App& app) {
     const DiscreteModel model = discretise(PhaModel::load(options->model, options->mass_kg));
     OnlineTrialOptions trial_options;
     trial_options.estimator_options.k = options->k;
+    std::vector<BulletView> views;
+    const auto* bullet = dynamic_cast<const BulletPlant*>(choice.plant.get());
+    if (!options->frames.empty())
+      trial_options.on_sample = [&](const PlantState& state) { views.push_back(bullet->view(state)); };
     const OnlineTrial trial =
         run_online_trial(*choice.plant, choice.sample_period_s, task, model,
                          {options->mass_kg, options->seed, options->trial}, trial_options);
     write_trace(trial.trace, options->output);
+    if (!options->frames.empty()) write_bullet_frames(views, trial.trace, options->frames);
     std::cout << summary_of(trial, *options, choice.plant->name(), task) << '\n';
   });
 }

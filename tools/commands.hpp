@@ -10,6 +10,7 @@ void add_fig14_command(CLI::App& app);
 void add_campaign_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_plot_frames_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);

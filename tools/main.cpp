@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   handover::cli::add_campaign_command(app);
   handover::cli::add_check_command(app);
   handover::cli::add_plot_command(app);
+  handover::cli::add_plot_frames_command(app);
   handover::cli::add_import_command(app);
   handover::cli::add_compare_command(app);
   handover::cli::add_calibrate_command(app);

@@ -30,6 +30,11 @@ void check_plot_output(const std::string& output) {
     throw std::runtime_error("output directory '" + parent.string() + "' does not exist");
 }
 
+void require_input_file(const std::string& path) {
+  if (!fs::exists(path)) throw std::runtime_error("input '" + path + "' does not exist");
+  if (!fs::is_regular_file(path)) throw std::runtime_error("input '" + path + "' is not a file");
+}
+
 void run_plot_script(const PlotScriptRun& run) {
   check_plot_output(run.output);
   const std::string python = configured_path("HANDOVER_PYTHON", HANDOVER_PYTHON);

@@ -19,6 +19,9 @@ struct PlotScriptRun {
 // before any work, so a bad name costs nothing.
 void check_plot_output(const std::string& output);
 
+// Throws std::runtime_error unless `path` is an existing regular file.
+void require_input_file(const std::string& path);
+
 // Runs the script with $HANDOVER_PYTHON (default: the configured python3) from
 // $HANDOVER_PLOT_DIR (default: the source tree's tools/plot). Throws std::runtime_error with the
 // script's message when it fails; prints "Plot written to ..." when it succeeds.

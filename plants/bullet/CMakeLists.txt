@@ -7,6 +7,7 @@ foreach(library BulletDynamics BulletCollision LinearMath)
   list(APPEND handover_bullet_float64 ${HANDOVER_${library}_FLOAT64})
 endforeach()
 target_sources(handover_plants PRIVATE
+  bullet_frames.cpp
   bullet_plant.cpp
   bullet_plant_config.cpp
   bullet_scene.cpp
@@ -17,4 +18,4 @@ target_sources(handover_plants PRIVATE
 set_source_files_properties(bullet_scene.cpp wam4_multibody.cpp TARGET_DIRECTORY handover_plants PROPERTIES
   COMPILE_DEFINITIONS BT_USE_DOUBLE_PRECISION
   COMPILE_OPTIONS "-isystem;${BULLET_INCLUDE_DIRS}")
-target_link_libraries(handover_plants PRIVATE ${handover_bullet_float64})
+target_link_libraries(handover_plants PRIVATE ${handover_bullet_float64} nlohmann_json::nlohmann_json)

@@ -236,6 +236,16 @@ BulletSnapshot BulletPlant::snapshot(const PlantState& plant_state) const {
   return snapshot;
 }
 
+BulletView BulletPlant::view(const PlantState& plant_state) const {
+  const auto& s = static_cast<const BulletState&>(plant_state);
+  BulletView view;
+  view.time_s = s.time_s;
+  view.mode = s.reader.mode();
+  view.boxes = s.scene.boxes();
+  for (int arm = 0; arm < 2; ++arm) view.arm_chains_m[arm] = s.scene.chain_m(arm);
+  return view;
+}
+
 PlantSample BulletPlant::do_sample(PlantState& plant_state, const Task& task) const {
   auto& s = static_cast<BulletState&>(plant_state);
   const BulletSnapshot truth = snapshot(s);

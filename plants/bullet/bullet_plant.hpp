@@ -9,6 +9,7 @@
 #include <array>
 
 #include "plants/bullet/bullet_plant_config.hpp"
+#include "plants/bullet/bullet_scene.hpp"
 #include "plants/plant.hpp"
 
 namespace handover {
@@ -32,6 +33,15 @@ struct BulletSnapshot {
   BulletTrialPhysics physics;
 };
 
+// What a debug view draws of a trial at its state's time (docs/bullet_plant.md, "Looking at
+// a run"): every box of the scene (BulletScene::boxes) and each arm's chain, WAM1's first.
+struct BulletView {
+  double time_s = 0.0;
+  GraspMode mode = GraspMode::empty;
+  std::vector<SceneBox> boxes;
+  std::array<std::vector<Eigen::Vector3d>, 2> arm_chains_m;
+};
+
 class BulletPlant final : public Plant {
  public:
   explicit BulletPlant(BulletPlantConfig config);
@@ -43,6 +53,7 @@ class BulletPlant final : public Plant {
   // The conditions a trial of this scenario runs under (randomisation, then the cause).
   BulletTrialPhysics trial_physics(const Task& task, const TrialConditions& conditions) const;
   BulletSnapshot snapshot(const PlantState& state) const;
+  BulletView view(const PlantState& state) const;
 
  private:
   std::unique_ptr<PlantState> do_start(const Task& task,

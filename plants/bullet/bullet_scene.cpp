@@ -29,6 +29,7 @@ struct Hand {
   int arm_joints = 0;           // 4 on an arm, 0 for a fixed hand
   int hand_link = -1;           // the link the pads ride on (-1: the base)
   BodyFrame hand_frame;         // its body frame in the tool-plate frame
+  std::array<BodyFrame, kArmJointCount> link_frames;  // each arm link's, in its DH frame
   std::array<int, 2> pad_links = {0, 0};
   std::array<btMultiBodyJointMotor*, 2> pad_motors = {nullptr, nullptr};
   double viscous[kArmJointCount] = {};
@@ -52,6 +53,26 @@ void apply_linkage(Hand& hand) {
                  -hand.grip_force_N, hand.grip_force_N);
   body.addJointTorque(a, force);
   body.addJointTorque(b, -force);
+}
+
+Eigen::Isometry3d pose_of(const btTransform& transform) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = from_bullet(transform.getOrigin());
+  pose.linear() = from_bullet(transform.getRotation()).toRotationMatrix();
+  return pose;
+}
+
+SceneBox box_of(const btCollisionObject& object, SceneBox::Kind kind, int hand) {
+  const auto& shape = static_cast<const btBoxShape&>(*object.getCollisionShape());
+  return {kind, hand, from_bullet(shape.getHalfExtentsWithMargin()),
+          pose_of(object.getWorldTransform())};
+}
+
+// Where the DH frame of a link whose body frame in it is `frame` sits in the world: the body
+// frame is C = (c, P) in the DH frame, so the DH origin is at −Pᵀ c in the body frame.
+Eigen::Vector3d dh_origin(const btMultiBody& body, int link, const BodyFrame& frame) {
+  return from_bullet(body.localPosToWorld(
+      link, to_bullet(Eigen::Vector3d(-frame.principal_axes.transpose() * frame.center_of_mass_m))));
 }
 
 }  // namespace
@@ -196,6 +217,7 @@ int BulletScene::add_arm(const Wam4Parameters& arm, const HandSettings& settings
                         p.rotation_parent_to_this, p.joint_axis, p.parent_com_to_pivot,
                         p.pivot_to_com, true);
     hand.viscous[j] = joint.viscous_friction_N_m_s_per_rad;
+    hand.link_frames[j] = child;
     parent = child;
   }
   // The hand (the arm file's payload less the pads) rides on the tool plate.
@@ -324,17 +346,14 @@ JointVector BulletScene::joint_rates_rad_per_s(int arm) const {
 
 Eigen::Isometry3d BulletScene::tool_pose(int index) const {
   const Hand& hand = world_->hand(index);
-  // The hand's body frame is C = (c, P) in the tool plate: the plate is C⁻¹ in the body frame.
-  const Eigen::Vector3d plate_in_body =
-      -hand.hand_frame.principal_axes.transpose() * hand.hand_frame.center_of_mass_m;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (hand.hand_link < 0) {
     pose.translation() = from_bullet(hand.body->getBasePos());
     pose.linear() = from_bullet(hand.body->getWorldToBaseRot()).conjugate().toRotationMatrix();
     return pose;
   }
-  pose.translation() =
-      from_bullet(hand.body->localPosToWorld(hand.hand_link, to_bullet(plate_in_body)));
+  // The hand's body frame is C = (c, P) in the tool plate.
+  pose.translation() = dh_origin(*hand.body, hand.hand_link, hand.hand_frame);
   const btMatrix3x3 body_to_world =
       hand.body->localFrameToWorld(hand.hand_link, btMatrix3x3::getIdentity());
   Eigen::Matrix3d rotation;
@@ -344,6 +363,28 @@ Eigen::Isometry3d BulletScene::tool_pose(int index) const {
   return pose;
 }
 
+std::vector<SceneBox> BulletScene::boxes() const {
+  const World& w = *world_;
+  std::vector<SceneBox> boxes;
+  for (size_t h = 0; h < w.hands.size(); ++h)
+    for (int link : w.hands[h].pad_links)
+      boxes.push_back(box_of(*w.hands[h].body->getLink(link).m_collider, SceneBox::Kind::pad,
+                             static_cast<int>(h)));
+  if (w.object) boxes.push_back(box_of(*w.object, SceneBox::Kind::object, -1));
+  for (const auto& support : w.supports)
+    boxes.push_back(box_of(*support, SceneBox::Kind::support, -1));
+  return boxes;
+}
+
+std::vector<Eigen::Vector3d> BulletScene::chain_m(int index) const {
+  const Hand& hand = world_->hand(index);
+  std::vector<Eigen::Vector3d> chain = {from_bullet(hand.body->getBasePos())};
+  for (int j = 0; j < hand.arm_joints; ++j)
+    chain.push_back(dh_origin(*hand.body, j, hand.link_frames[j]));
+  chain.push_back(tool_pose(index).translation());
+  return chain;
+}
+
 double BulletScene::pad_closure_m(int index) const {
   const Hand& hand = world_->hand(index);
   return 0.5 *
@@ -351,11 +392,7 @@ double BulletScene::pad_closure_m(int index) const {
 }
 
 Eigen::Isometry3d BulletScene::object_pose() const {
-  const btTransform& transform = world_->object->getWorldTransform();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = from_bullet(transform.getOrigin());
-  pose.linear() = from_bullet(transform.getRotation()).toRotationMatrix();
-  return pose;
+  return pose_of(world_->object->getWorldTransform());
 }
 
 Eigen::Vector3d BulletScene::object_velocity_m_per_s() const {

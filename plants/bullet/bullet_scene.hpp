@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "plants/arm/wam4_model.hpp"
 
@@ -49,6 +50,15 @@ struct ObjectSettings {
   double mass_kg = 2.05;
 };
 
+// A box there is to draw (a debug view): a pad, the object or a support, where it is now.
+struct SceneBox {
+  enum class Kind { pad, object, support };
+  Kind kind = Kind::object;
+  int hand = -1;  // a pad's hand; -1 for the object and supports
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // centre and axes in the world
+};
+
 class BulletScene {
  public:
   explicit BulletScene(const PhysicsSettings& physics);
@@ -87,6 +97,12 @@ class BulletScene {
   double pad_closure_m(int hand) const;  // the pads' mean joint coordinate
   Eigen::Isometry3d object_pose() const;
   Eigen::Vector3d object_velocity_m_per_s() const;
+  // Every box: each hand's two pads (hand by hand), the object, then the supports as added.
+  std::vector<SceneBox> boxes() const;
+  // The hand's chain in the world, to draw an arm as a polyline: its base, the origin of the
+  // DH frame after each joint (J1..J4) and the tool plate's origin. A fixed hand's chain is
+  // its tool plate twice (base and tool).
+  std::vector<Eigen::Vector3d> chain_m(int hand) const;
   // Sum of the normal forces of the hand's pads on the object over the last step.
   double normal_force_on_object_N(int hand) const;
 

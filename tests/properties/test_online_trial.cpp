@@ -96,6 +96,23 @@ TEST_F(OnlineTrialTest, ADelayedCommandActsLaterButIsRecordedWhenGiven) {
     EXPECT_EQ(late.trace.samples[row].command, on_time.trace.samples[row].command) << row;
 }
 
+// The observer sees the plant's state once per trace sample, at that sample's time, and the
+// trial it watches is the one it would be unwatched.
+TEST_F(OnlineTrialTest, TheObserverSeesThePlantAtEverySample) {
+  Task task = tasks.task("transfer");
+  task.duration_s = 5.0;
+  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  std::vector<double> seen_s;
+  OnlineTrialOptions options;
+  options.on_sample = [&](const PlantState& state) { seen_s.push_back(state.time_s); };
+  const OnlineTrial watched = run_online_trial(plant, 0.1, task, model, {2.05, 17, 3}, options);
+  const OnlineTrial unwatched = run_online_trial(plant, 0.1, task, model, {2.05, 17, 3}, {});
+  ASSERT_EQ(seen_s.size(), watched.trace.samples.size());
+  for (size_t row = 0; row < seen_s.size(); ++row)
+    EXPECT_DOUBLE_EQ(seen_s[row], watched.trace.samples[row].time_s) << row;
+  EXPECT_EQ(watched.trace.extra_values, unwatched.trace.extra_values);
+}
+
 // The recorded truth is the plant's state without encoder offset or noise, and the recorded
 // covariance is the estimator's: NEES from them grows ninefold when the encoders are three times
 // noisier than the model believes.

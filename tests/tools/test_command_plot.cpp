@@ -57,12 +57,13 @@ class ScopedEnvironment {
 
 class PlotCommand : public ::testing::Test {
  protected:
-  ProcessResult plot(std::vector<std::string> arguments) {
-    arguments.insert(arguments.begin(), {HANDOVER_CLI, "plot"});
-    return run_process(arguments);
+  ProcessResult plot(std::vector<std::string> arguments) { return cli("plot", arguments); }
+  ProcessResult compare(std::vector<std::string> arguments) { return cli("compare", arguments); }
+  ProcessResult plot_frames(std::vector<std::string> arguments) {
+    return cli("plot-frames", arguments);
   }
-  ProcessResult compare(std::vector<std::string> arguments) {
-    arguments.insert(arguments.begin(), {HANDOVER_CLI, "compare"});
+  ProcessResult cli(const std::string& command, std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), {HANDOVER_CLI, command});
     return run_process(arguments);
   }
   // The command failed with a message containing each of `parts`, and wrote no PNG.
@@ -81,6 +82,25 @@ class PlotCommand : public ::testing::Test {
     std::getline(in, header);
     header.erase(header.find(column + ","), column.size() + 1);
     return directory_.write("no_" + column + ".csv", header + "\n0,1,2,3\n");
+  }
+
+  // A frames file of two frames 0.1 s apart, the second under WAM1-CLOSE: a pad of each hand,
+  // the object, and each arm's chain.
+  std::string write_frames() {
+    const std::string box =
+        R"("half_extents_m": [0.03, 0.03, 0.05], "orientation_wxyz": [1, 0, 0, 0])";
+    auto frame = [&](double time_s, const std::string& command) {
+      return R"({"time_s": )" + std::to_string(time_s) + R"(, "mode": "empty", "command": )" +
+             command + R"(, "boxes": [{"kind": "object", "position_m": [0.3, -0.25, 0.2], )" +
+             box + R"(}, {"kind": "pad", "hand": "wam1", "position_m": [0.3, -0.3, 0.2], )" +
+             box + R"(}, {"kind": "pad", "hand": "wam2", "position_m": [0.5, 0, 0.4], )" + box +
+             R"(}], "arms": {"wam1": [[0, 0, 0], [0, 0, 0.5], [0.3, -0.25, 0.2]], )" +
+             R"("wam2": [[0.8, 0, 0], [0.8, 0, 0.5], [0.5, 0, 0.4]]}})";
+    };
+    return directory_.write("frames.json", R"({"format": "handover-bullet-frames", "version": 1, )"
+                                               R"("frames": [)" +
+                                               frame(0.0, "null") + ", " +
+                                               frame(0.1, R"("WAM1-CLOSE")") + "]}");
   }
 
   testing::TempDir directory_;
@@ -212,6 +232,36 @@ TEST_F(PlotCommand, CompareSaysWhenMatplotlibIsMissingAndLeavesNoScratchFiles) {
   expect_failure(compare({kData + "/trace.csv", kData + "/trace.csv", "--plot", output_}),
                  {"matplotlib is not available"});
   EXPECT_TRUE(fs::is_empty(directory_.file("tmp")));  // the aligned traces are removed
+}
+
+// A column per instant, the side view above the top view, each view 3.4 in (340 px) square.
+TEST_F(PlotCommand, PlotFramesDrawsBothViewsAtEachInstant) {
+  const std::string frames = write_frames();
+  ProcessResult result = plot_frames({frames, "-o", output_, "--times", "0,0.1"});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{680, 720}));
+  // By default, the end of each command's window: the one frame under WAM1-CLOSE.
+  result = plot_frames({frames, "-o", output_});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(png_size(output_), (PixelSize{340, 720}));
+}
+
+TEST_F(PlotCommand, PlotFramesNamesWhatIsWrongWithItsInput) {
+  expect_failure(plot_frames({directory_.file("absent.json"), "-o", output_}),
+                 {"absent.json", "does not exist"});
+  const std::string cut = directory_.write("cut.json", "{\"format\": ");
+  expect_failure(plot_frames({cut, "-o", output_}), {cut + ":1", "not valid JSON"});
+  expect_failure(plot_frames({kData + "/fig14.json", "-o", output_}),
+                 {"fig14.json", "not a frames file"});
+  expect_failure(plot_frames({write_frames(), "-o", output_, "--times", "0,70"}),
+                 {"frames.json", "time 70 s is outside the run (0 to 0.1 s)"});
+}
+
+TEST_F(PlotCommand, SimulateWritesFramesOnlyForTheBulletPlant) {
+  const std::string trace = directory_.file("run.csv"), frames = directory_.file("frames.json");
+  expect_failure(cli("simulate", {"--plant", "endpoint", "-o", trace, "--frames", frames}),
+                 {"--frames: only the bullet plant"});
+  EXPECT_FALSE(fs::exists(trace));
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // physics step and solver iterations).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "plants/arm/arm_model.hpp"
 #include "plants/arm/two_arm_plant_config.hpp"
 #include "plants/bullet/bullet_plant_config.hpp"
@@ -32,6 +34,59 @@ TEST(BulletScene, ToolPoseMatchesTheDhForwardKinematics) {
     EXPECT_LT((pose.translation() - model.tool_position_m(q)).norm(), 1e-12);
     EXPECT_LT((pose.linear() - model.tool_orientation(q).toRotationMatrix()).norm(), 1e-12);
   }
+}
+
+// The drawn chain: from the base, each DH frame's origin lies √(a² + d²) from the one before
+// (Rz(q) Tz(d) Tx(a) moves it d along one axis and a along a perpendicular one), and the last
+// point is the tool position of the arm model's forward kinematics.
+TEST(BulletScene, ArmChainRunsFromTheBaseThroughTheDhOriginsToTheTool) {
+  Wam4Parameters arm = wam2();
+  const ArmModel model(arm);
+  const JointVector q(0.3, -0.4, 0.5, 1.2);
+  BulletScene scene(PhysicsSettings{});
+  scene.add_arm(arm, HandSettings{}, q);
+  const std::vector<Eigen::Vector3d> chain = scene.chain_m(0);
+  ASSERT_EQ(chain.size(), static_cast<size_t>(kArmJointCount + 2));
+  EXPECT_LT((chain.front() - arm.base_in_world.translation()).norm(), 1e-12);
+  EXPECT_LT((chain.back() - model.tool_position_m(q)).norm(), 1e-12);
+  for (int j = 0; j <= kArmJointCount; ++j) {
+    const DhRow& row = j < kArmJointCount ? arm.joints[j].dh : arm.tool;
+    EXPECT_NEAR((chain[j + 1] - chain[j]).norm(), std::hypot(row.a_m, row.d_m), 1e-12) << j;
+  }
+}
+
+// The drawn boxes: an open hand's pads centred gap / 2 + half their thickness either side of
+// the grasp point along the tool's y; the object and a support where they were put.
+TEST(BulletScene, BoxesSitWhereThePadsObjectAndSupportWerePut) {
+  const Eigen::Isometry3d tool(Eigen::Translation3d(0.4, 0.1, 0.5) *
+                               Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  HandSettings hand;
+  hand.grasp_center_in_tool_m = Eigen::Vector3d(0.0, 0.0, 0.06);
+  BulletScene scene(PhysicsSettings{});
+  scene.add_fixed_hand(tool, hand);
+  const Eigen::Isometry3d object_pose(Eigen::Translation3d(0.0, 0.0, 1.0));
+  scene.add_object(object_pose, ObjectSettings{});
+  const Eigen::Vector3d table_half(0.08, 0.08, 0.2);
+  scene.add_support(Eigen::Vector3d(1.0, 0.0, 0.4), table_half, 0.5);
+  const std::vector<SceneBox> boxes = scene.boxes();
+  ASSERT_EQ(boxes.size(), 4u);
+  const double offset = 0.5 * hand.open_gap_m + hand.pad_half_extents_m.y();
+  for (int side = 0; side < 2; ++side) {
+    const SceneBox& pad = boxes[side];
+    EXPECT_EQ(pad.kind, SceneBox::Kind::pad);
+    EXPECT_EQ(pad.hand, 0);
+    EXPECT_LT((pad.half_extents_m - hand.pad_half_extents_m).norm(), 1e-12);
+    const Eigen::Vector3d expected =
+        tool * (hand.grasp_center_in_tool_m + (side == 0 ? offset : -offset) * Eigen::Vector3d::UnitY());
+    EXPECT_LT((pad.pose.translation() - expected).norm(), 1e-12) << side;
+    EXPECT_LT((pad.pose.linear() - tool.linear()).norm(), 1e-12) << side;
+  }
+  EXPECT_EQ(boxes[2].kind, SceneBox::Kind::object);
+  EXPECT_LT((boxes[2].half_extents_m - ObjectSettings{}.half_extents_m).norm(), 1e-12);
+  EXPECT_LT((boxes[2].pose.matrix() - object_pose.matrix()).norm(), 1e-12);
+  EXPECT_EQ(boxes[3].kind, SceneBox::Kind::support);
+  EXPECT_LT((boxes[3].half_extents_m - table_half).norm(), 1e-12);
+  EXPECT_LT((boxes[3].pose.translation() - Eigen::Vector3d(1.0, 0.0, 0.2)).norm(), 1e-12);
 }
 
 // From rest with no torque and no friction, the first step's q̇ / Δt is M(q)⁻¹ (−g(q)).
