@@ -26,8 +26,9 @@ void plot_frames(const PlotFramesOptions& options) {
       times << (i ? "," : "") << options.times_s[i];
     script_options = {"--times", times.str()};
   }
-  run_plot_script({"plot_frames.py", {options.input}, script_options, options.output,
-                   options.title, options.svg});
+  const PlotScriptRun run = {"plot_frames.py", {options.input}, script_options, options.output,
+                             options.title, options.svg};
+  run_plot_script(run);
 }
 
 }  // namespace
@@ -41,9 +42,10 @@ void add_plot_frames_command(CLI::App& app) {
   command->add_option("frames", options->input, "Frames JSON written by simulate --frames")
       ->required();
   command->add_option("-o,--output", options->output, "PNG file to write")->required();
-  command->add_option("--times", options->times_s,
-                      "Instants to draw in s, e.g. 10.5,34.5 (default: the end of each hand "
-                      "command's window)")
+  command
+      ->add_option("--times", options->times_s,
+                   "Instants to draw in s, e.g. 10.5,34.5 (default: the end of each hand "
+                   "command's window)")
       ->delimiter(',');
   command->add_option("--title", options->title, "Title (default: the frames file's name)");
   command->add_flag("--svg", options->svg, "Also write an SVG beside the PNG");

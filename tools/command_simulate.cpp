@@ -131,7 +131,9 @@ void add_simulate_command(CLI::App& app) {
     std::vector<BulletView> views;
     const auto* bullet = dynamic_cast<const BulletPlant*>(choice.plant.get());
     if (!options->frames.empty())
-      trial_options.on_sample = [&](const PlantState& state) { views.push_back(bullet->view(state)); };
+      trial_options.on_sample = [&](const PlantState& state) {
+        views.push_back(bullet->view(state));
+      };
     const OnlineTrial trial =
         run_online_trial(*choice.plant, choice.sample_period_s, task, model,
                          {options->mass_kg, options->seed, options->trial}, trial_options);

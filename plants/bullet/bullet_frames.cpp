@@ -18,9 +18,12 @@ json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v
 
 std::string_view kind_name(SceneBox::Kind kind) {
   switch (kind) {
-    case SceneBox::Kind::pad: return "pad";
-    case SceneBox::Kind::object: return "object";
-    case SceneBox::Kind::support: return "support";
+    case SceneBox::Kind::pad:
+      return "pad";
+    case SceneBox::Kind::object:
+      return "object";
+    case SceneBox::Kind::support:
+      return "support";
   }
   return "unknown";
 }

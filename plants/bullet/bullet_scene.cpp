@@ -72,7 +72,8 @@ SceneBox box_of(const btCollisionObject& object, SceneBox::Kind kind, int hand) 
 // frame is C = (c, P) in the DH frame, so the DH origin is at −Pᵀ c in the body frame.
 Eigen::Vector3d dh_origin(const btMultiBody& body, int link, const BodyFrame& frame) {
   return from_bullet(body.localPosToWorld(
-      link, to_bullet(Eigen::Vector3d(-frame.principal_axes.transpose() * frame.center_of_mass_m))));
+      link,
+      to_bullet(Eigen::Vector3d(-frame.principal_axes.transpose() * frame.center_of_mass_m))));
 }
 
 }  // namespace

@@ -91,14 +91,14 @@ class PlotCommand : public ::testing::Test {
         R"("half_extents_m": [0.03, 0.03, 0.05], "orientation_wxyz": [1, 0, 0, 0])";
     auto frame = [&](double time_s, const std::string& command) {
       return R"({"time_s": )" + std::to_string(time_s) + R"(, "mode": "empty", "command": )" +
-             command + R"(, "boxes": [{"kind": "object", "position_m": [0.3, -0.25, 0.2], )" +
-             box + R"(}, {"kind": "pad", "hand": "wam1", "position_m": [0.3, -0.3, 0.2], )" +
-             box + R"(}, {"kind": "pad", "hand": "wam2", "position_m": [0.5, 0, 0.4], )" + box +
+             command + R"(, "boxes": [{"kind": "object", "position_m": [0.3, -0.25, 0.2], )" + box +
+             R"(}, {"kind": "pad", "hand": "wam1", "position_m": [0.3, -0.3, 0.2], )" + box +
+             R"(}, {"kind": "pad", "hand": "wam2", "position_m": [0.5, 0, 0.4], )" + box +
              R"(}], "arms": {"wam1": [[0, 0, 0], [0, 0, 0.5], [0.3, -0.25, 0.2]], )" +
              R"("wam2": [[0.8, 0, 0], [0.8, 0, 0.5], [0.5, 0, 0.4]]}})";
     };
     return directory_.write("frames.json", R"({"format": "handover-bullet-frames", "version": 1, )"
-                                               R"("frames": [)" +
+                                           R"("frames": [)" +
                                                frame(0.0, "null") + ", " +
                                                frame(0.1, R"("WAM1-CLOSE")") + "]}");
   }

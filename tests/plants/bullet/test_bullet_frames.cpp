@@ -70,9 +70,9 @@ TEST(BulletFrames, AgreeWithTheTraceTheArmModelAndTheOpenHand) {
     const TraceSample& sample = trace.samples[k];
     EXPECT_DOUBLE_EQ(frame.at("time_s").get<double>(), sample.time_s) << k;
     EXPECT_EQ(frame.at("mode"), to_string(*sample.mode)) << k;
-    EXPECT_EQ(frame.at("command").is_null() ? std::string()
-                                            : frame.at("command").get<std::string>(),
-              sample.command ? std::string(to_string(*sample.command)) : std::string())
+    EXPECT_EQ(
+        frame.at("command").is_null() ? std::string() : frame.at("command").get<std::string>(),
+        sample.command ? std::string(to_string(*sample.command)) : std::string())
         << k;
     std::vector<nlohmann::json> objects, pads[2];
     for (const nlohmann::json& box : frame.at("boxes")) {
@@ -103,11 +103,13 @@ TEST(BulletFrames, AgreeWithTheTraceTheArmModelAndTheOpenHand) {
       const Eigen::Vector3d a = vector_of(pads[arm][0].at("position_m")),
                             b = vector_of(pads[arm][1].at("position_m"));
       EXPECT_LT((0.5 * (a + b) - grasp).norm(), 2e-4) << arms[arm] << " at " << sample.time_s;
-      EXPECT_NEAR((a - grasp).dot(across), pad_offset, 2e-4) << arms[arm] << " at " << sample.time_s;
-      EXPECT_NEAR((b - grasp).dot(across), -pad_offset, 2e-4) << arms[arm] << " at " << sample.time_s;
+      EXPECT_NEAR((a - grasp).dot(across), pad_offset, 2e-4)
+          << arms[arm] << " at " << sample.time_s;
+      EXPECT_NEAR((b - grasp).dot(across), -pad_offset, 2e-4)
+          << arms[arm] << " at " << sample.time_s;
     }
   }
-  EXPECT_GT(open_frames[0], 50);   // until WAM1-CLOSE at about 10 s
+  EXPECT_GT(open_frames[0], 50);                               // until WAM1-CLOSE at about 10 s
   EXPECT_EQ(open_frames[1], static_cast<int>(frames.size()));  // WAM2's hand is open throughout
 }
 

@@ -77,7 +77,8 @@ TEST(BulletScene, BoxesSitWhereThePadsObjectAndSupportWerePut) {
     EXPECT_EQ(pad.hand, 0);
     EXPECT_LT((pad.half_extents_m - hand.pad_half_extents_m).norm(), 1e-12);
     const Eigen::Vector3d expected =
-        tool * (hand.grasp_center_in_tool_m + (side == 0 ? offset : -offset) * Eigen::Vector3d::UnitY());
+        tool *
+        (hand.grasp_center_in_tool_m + (side == 0 ? offset : -offset) * Eigen::Vector3d::UnitY());
     EXPECT_LT((pad.pose.translation() - expected).norm(), 1e-12) << side;
     EXPECT_LT((pad.pose.linear() - tool.linear()).norm(), 1e-12) << side;
   }
