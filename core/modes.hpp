@@ -19,6 +19,14 @@ inline constexpr std::array<HandCommand, kHandCommandCount> kHandCommands = {
     HandCommand::WAM1_OPEN, HandCommand::WAM1_CLOSE, HandCommand::WAM2_OPEN,
     HandCommand::WAM2_CLOSE};
 
+// Whose hand a command moves (0: WAM1, 1: WAM2), and whether it shuts it.
+inline int commanded_hand(HandCommand command) {
+  return command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
+}
+inline bool shuts_hand(HandCommand command) {
+  return command == HandCommand::WAM1_CLOSE || command == HandCommand::WAM2_CLOSE;
+}
+
 std::string_view to_string(GraspMode mode);
 std::string_view to_string(HandCommand command);
 std::optional<GraspMode> parse_grasp_mode(std::string_view text);

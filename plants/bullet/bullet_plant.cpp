@@ -93,12 +93,9 @@ void issue_commands(BulletState& s, const Task& task, double closing_time_s, dou
   while (s.windows_opened < task.commands.size() &&
          task.commands[s.windows_opened].start_s <= now + kSimultaneous_s) {
     const CommandWindow& window = task.commands[s.windows_opened++];
-    const HandCommand command = window.command;
-    const int hand =
-        command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
-    const bool shut = command == HandCommand::WAM1_CLOSE || command == HandCommand::WAM2_CLOSE;
     const double latest = std::max(window.duration_s - closing_time_s, 0.0);
-    s.due.push_back({hand, shut, std::max(now, window.start_s + s.timing.uniform(0.0, latest))});
+    s.due.push_back({commanded_hand(window.command), shuts_hand(window.command),
+                     std::max(now, window.start_s + s.timing.uniform(0.0, latest))});
   }
   for (auto it = s.due.begin(); it != s.due.end();) {
     if (it->time_s > now + kSimultaneous_s) {

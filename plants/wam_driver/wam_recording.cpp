@@ -7,10 +7,6 @@ namespace {
 
 constexpr double kTimeTolerance_s = 1e-9;
 
-bool is_wam2_command(HandCommand command) {
-  return command == HandCommand::WAM2_OPEN || command == HandCommand::WAM2_CLOSE;
-}
-
 }  // namespace
 
 std::vector<std::string> wam2_reading_columns() {
@@ -37,7 +33,7 @@ PlantSample wam2_sample(const ArmModel& wam2, const Task& task, const WamReading
 std::vector<HandCommand> wam2_hand_commands_due(const Task& task, double from_s, double to_s) {
   std::vector<HandCommand> due;
   for (const CommandWindow& window : task.commands)
-    if (is_wam2_command(window.command) && window.start_s >= from_s - kTimeTolerance_s &&
+    if (commanded_hand(window.command) == 1 && window.start_s >= from_s - kTimeTolerance_s &&
         window.start_s < to_s - kTimeTolerance_s)
       due.push_back(window.command);
   return due;

@@ -48,11 +48,6 @@ double acted_at(const Trace& trace, int hand, bool shut, double from_s) {
   return trace.samples.back().time_s;
 }
 
-bool opens_or_closes(HandCommand command, int& hand) {
-  hand = command == HandCommand::WAM1_OPEN || command == HandCommand::WAM1_CLOSE ? 0 : 1;
-  return command == HandCommand::WAM1_CLOSE || command == HandCommand::WAM2_CLOSE;
-}
-
 TEST(BulletPlant, EachHandActsInsideItsWindowLeavingItsClosingTime) {
   const BulletPlantConfig& config = plant().config();
   const double period = config.arms.sample_period_s;
@@ -61,9 +56,8 @@ TEST(BulletPlant, EachHandActsInsideItsWindowLeavingItsClosingTime) {
     const Task t = task("transfer");
     const Trace trace = simulate(plant(), t, {2.05, 3, trial}, period);
     for (const CommandWindow& window : t.commands) {
-      int hand = 0;
-      const bool shut = opens_or_closes(window.command, hand);
-      const double acted = acted_at(trace, hand, shut, window.start_s);
+      const double acted = acted_at(trace, commanded_hand(window.command),
+                                    shuts_hand(window.command), window.start_s);
       EXPECT_LE(acted, window.start_s + window.duration_s - config.hand.closing_time_s + period)
           << to_string(window.command) << " trial " << trial;
       delays.push_back(acted - window.start_s);
@@ -89,9 +83,9 @@ TEST_P(BulletScenario, ContactModeFollowsTheExpectedSequence) {
     bool near_change = false;
     for (const CommandWindow& window : t.commands) {
       if (window.start_s > sample.time_s) break;
-      int hand = 0;
-      const bool shut = opens_or_closes(window.command, hand);
-      const double acted = acted_at(trace, hand, shut, window.start_s) - period;
+      const double acted = acted_at(trace, commanded_hand(window.command),
+                                    shuts_hand(window.command), window.start_s) -
+                           period;
       const GraspMode next = t.outcomes.after(window.command, expected);
       if (next == expected) continue;
       if (sample.time_s < acted) continue;  // the hand has not acted yet
