@@ -14,6 +14,11 @@ option(HANDOVER_WITH_LIBBARRETT
   "Build the real WAM driver and handover-wam against Barrett's libbarrett (GPL-3.0)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+option(HANDOVER_WARNINGS_AS_ERRORS "Fail the build on a compiler warning (CI turns it on)" OFF)
+if(HANDOVER_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
@@ -21,6 +26,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
+
+# The Bullet contact plant (Debian: libbullet-dev libbullet-extras-dev); without it the other
+# plants build and `--plant bullet` says how to get it.
+find_package(Bullet QUIET)
+option(HANDOVER_WITH_BULLET "Build the Bullet contact plant (ON when Bullet is found)" ${BULLET_FOUND})
+if(HANDOVER_WITH_BULLET AND NOT BULLET_FOUND)
+  message(FATAL_ERROR "HANDOVER_WITH_BULLET is ON but Bullet was not found (Debian: apt-get "
+                      "install libbullet-dev libbullet-extras-dev); or configure with -DHANDOVER_WITH_BULLET=OFF")
+endif()
+message(STATUS "Bullet contact plant: ${HANDOVER_WITH_BULLET}")
 
 # MPI spreads a campaign over processes and machines (mpirun -np N handover campaign ...; see
 # docs/mpi.md). Debian: libopenmpi-dev openmpi-bin. Only MPI's C API is used.
@@ -40,11 +55,20 @@ endif()
 # Shipped configs are found here unless the user points elsewhere.
 set(HANDOVER_CONFIG_DIR "${CMAKE_SOURCE_DIR}/configs")
 
+# One library per folder, each depending only on the layers below it (docs/architecture.md;
+# scripts/check_layers.py enforces it): core ← pha, stl, campaign ← robot ← plants ←
+# simulation ← properties ← tools.
 add_subdirectory(core)
-add_subdirectory(plants)
 add_subdirectory(pha)
+add_subdirectory(stl)
+add_subdirectory(campaign)
+add_subdirectory(robot)
+add_subdirectory(plants)
+add_subdirectory(simulation)
 add_subdirectory(properties)
 add_subdirectory(tools)
+
+include(cmake/install.cmake)
 
 if(HANDOVER_BUILD_TESTS)
   enable_testing()

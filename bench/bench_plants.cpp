@@ -3,7 +3,9 @@
 #include <benchmark/benchmark.h>
 
 #include "plants/arm/two_arm_plant.hpp"
+#ifdef HANDOVER_WITH_BULLET
 #include "plants/bullet/bullet_plant.hpp"
+#endif
 #include "plants/endpoint/endpoint_plant.hpp"
 
 namespace handover {
@@ -35,11 +37,13 @@ void BM_TwoArmPlantTransfer60s(benchmark::State& state) {
 }
 BENCHMARK(BM_TwoArmPlantTransfer60s)->Unit(benchmark::kMillisecond);
 
+#ifdef HANDOVER_WITH_BULLET
 void BM_BulletPlantTransfer60s(benchmark::State& state) {
   const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
   run_transfers(state, plant, "task_bullet.yaml");
 }
 BENCHMARK(BM_BulletPlantTransfer60s)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+#endif
 
 }  // namespace
 }  // namespace handover

@@ -11,7 +11,7 @@
 #include "core/shipped_config.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/fig14.hpp"
-#include "properties/robustness.hpp"
+#include "stl/robustness.hpp"
 
 namespace handover {
 namespace {
@@ -75,8 +75,8 @@ void fig14_campaign(benchmark::State& state) {
   options.trials = static_cast<int>(state.range(0));
   options.threads = 1;
   for (auto _ : state) {
-    const Fig14Summary summary =
-        run_fig14(*plant.plant, plant.sample_period_s, tasks, shipped_config("pha_model.yaml"), options);
+    const Fig14Summary summary = run_fig14(*plant.plant, plant.sample_period_s, tasks,
+                                           shipped_config("pha_model.yaml"), options);
     benchmark::DoNotOptimize(summary.cells.data());
   }
   state.SetItemsProcessed(state.iterations() * 9 * state.range(0));

@@ -1,4 +1,4 @@
-# WAM2, the recipient: a 4-DOF Barrett WAM (parameters from /work/shared/WAM4.md, Barrett's
+# WAM2, the recipient: a 4-DOF Barrett WAM (parameters from docs/wam4.md, Barrett's
 # libbarrett wam4 configuration). World frame: z up; WAM2's base 1.0 m along +x, turned
 # 180° about z to face WAM1.
 name: wam2
@@ -9,7 +9,7 @@ gravity_m_per_s2: 9.81
 # Each link's centre of mass and inertia (about the centre of mass) are in its own DH frame.
 # Limits are the WAM manual's; torque limits are Barrett's joint controllers' (N·m).
 # Friction is not published: estimates sized so that the Coulomb friction seen at the tool is
-# about 1 N (MODEL.md). Encoder resolution: 4096 motor counts per revolution times the
+# about 1 N (docs/model.md). Encoder resolution: 4096 motor counts per revolution times the
 # joint-to-motor ratio (42, 28.25, 16.8155, 18); J2/J3 share a differential, taken at the
 # coarser single-motor ratio.
 joints:
@@ -68,7 +68,7 @@ joints:
 
 tool: {alpha_rad: 0.0, a_m: 0.0, d_m: 0.36}   # the tool plate, fixed (θ = 0)
 
-# The BarrettHand, in the tool-plate frame: about 1.2 kg (WAM4.md); centre of mass and inertia
+# The BarrettHand, in the tool-plate frame: about 1.2 kg (docs/wam4.md); centre of mass and inertia
 # estimated as a solid cylinder 9 cm across and 12 cm long on the plate.
 payload:
   mass_kg: 1.2

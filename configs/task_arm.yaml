@@ -1,4 +1,4 @@
-# The hand-over task of the paper's Sec. 5 (MODEL.md, "default timeline") in the compact layout
+# The hand-over task of the paper's Sec. 5 (docs/model.md, "default timeline") in the compact layout
 # of the two-arm plant (configs/plant_arm.yaml): WAM2's base 0.8 m along +x facing WAM1, and
 # waypoints nearer the shoulders, so that holding the 2.05 kg object needs at most 90 % of any
 # joint's torque limit (configs/task.yaml's layout saturates J2 from 1.175 kg;
@@ -41,7 +41,7 @@ outcomes:
   WAM1-OPEN:  {both: WAM2}
   WAM2-OPEN:  {WAM2: empty, both: empty}
 
-# Scenarios (MODEL.md): changes to the nominal outcomes and command times.
+# Scenarios (docs/model.md): changes to the nominal outcomes and command times.
 scenarios:
   transfer: {}
   missed:                          # WAM2's grasp misses; it carries on regardless

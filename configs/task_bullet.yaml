@@ -46,7 +46,7 @@ outcomes:
   WAM1-OPEN:  {both: WAM2}
   WAM2-OPEN:  {WAM2: empty, both: empty}
 
-# Scenarios (MODEL.md): changes to the nominal outcomes and command times.
+# Scenarios (docs/model.md): changes to the nominal outcomes and command times.
 scenarios:
   transfer: {}
   missed:                          # WAM2's grasp misses; it carries on regardless

@@ -18,7 +18,11 @@ add_library(handover_core
   trajectory.cpp
 )
 add_library(handover::core ALIAS handover_core)
-target_include_directories(handover_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Every layer includes from the repository root ("pha/model.hpp"); installed, from include/handover.
+target_include_directories(handover_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/handover>)
 target_link_libraries(handover_core PUBLIC Eigen3::Eigen yaml-cpp)
+# The source tree's configs: the fallback when neither $HANDOVER_CONFIG_DIR nor an installed
+# share/handover/configs is there (core/shipped_config.hpp); the tests read them too.
 target_compile_definitions(handover_core PUBLIC
-  HANDOVER_CONFIG_DIR="${HANDOVER_CONFIG_DIR}")
+  $<BUILD_INTERFACE:HANDOVER_CONFIG_DIR="${HANDOVER_CONFIG_DIR}">)

@@ -1,5 +1,4 @@
 #include "core/config.hpp"
-#include "core/text_file.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -20,8 +19,10 @@ std::string key_text(const YAML::Node& key, const std::string& file, const std::
 // Interval notation; kPositive's smallest double is shown as an open 0, not as 2.22507e-308.
 std::string describe(const Range& range) {
   std::ostringstream text;
-  if (range.min == kPositive.min) text << "(0";
-  else text << "[" << range.min;
+  if (range.min == kPositive.min)
+    text << "(0";
+  else
+    text << "[" << range.min;
   text << ", " << range.max << (std::isinf(range.max) ? ")" : "]");
   return text.str();
 }
@@ -82,8 +83,7 @@ YAML::Node ConfigMap::required(const std::string& key) const {
 
 double ConfigMap::scalar_number(const YAML::Node& node, const std::string& name,
                                 Range range) const {
-  if (!node.IsScalar())
-    throw InputError(*file_, line_of(node), name, "expected a number");
+  if (!node.IsScalar()) throw InputError(*file_, line_of(node), name, "expected a number");
   double value = 0.0;
   try {
     value = node.as<double>();
@@ -170,8 +170,8 @@ Eigen::Vector3d ConfigMap::vector3(const std::string& key, Range range) const {
 Eigen::MatrixXd ConfigMap::matrix(const std::string& key, int rows, int cols) const {
   YAML::Node node = required(key);
   if (!node.IsSequence() || static_cast<int>(node.size()) != rows)
-    throw error(key, "expected " + std::to_string(rows) + " rows of " + std::to_string(cols) +
-                         " numbers");
+    throw error(
+        key, "expected " + std::to_string(rows) + " rows of " + std::to_string(cols) + " numbers");
   Eigen::MatrixXd matrix(rows, cols);
   for (int r = 0; r < rows; ++r) {
     const std::string row_field = field(key) + "[" + std::to_string(r) + "]";
@@ -196,8 +196,8 @@ std::vector<ConfigMap> ConfigMap::map_list(const std::string& key) const {
   std::vector<ConfigMap> items;
   for (size_t i = 0; i < node.size(); ++i) {
     const std::string item_field = field(key) + "[" + std::to_string(i) + "]";
-    if (!node[i].IsMap()) throw InputError(*file_, line_of(node[i]), item_field,
-                                           "expected a mapping");
+    if (!node[i].IsMap())
+      throw InputError(*file_, line_of(node[i]), item_field, "expected a mapping");
     items.push_back(ConfigMap(node[i], file_, item_field));
   }
   return items;

@@ -25,11 +25,14 @@ bool holds_numbers(const YAML::Node& node) {
   return true;
 }
 
-void collect_fields(const YAML::Node& node, const std::string& path, std::vector<std::string>& fields) {
+void collect_fields(const YAML::Node& node, const std::string& path,
+                    std::vector<std::string>& fields) {
   if (node.IsMap()) {
     for (const auto& entry : node)
       if (entry.first.IsScalar())
-        collect_fields(entry.second, path.empty() ? entry.first.Scalar() : path + "." + entry.first.Scalar(), fields);
+        collect_fields(entry.second,
+                       path.empty() ? entry.first.Scalar() : path + "." + entry.first.Scalar(),
+                       fields);
   } else if (holds_numbers(node)) {
     fields.push_back(path);
   }
@@ -45,7 +48,9 @@ struct NumberText {
 // Each number under `node` (kept as text and position: YAML::Node's assignment writes into the
 // tree, so nodes must not be sorted or assigned).
 void collect_numbers(const YAML::Node& node, std::vector<NumberText>& numbers) {
-  if (node.IsScalar()) return numbers.push_back({static_cast<size_t>(node.Mark().pos), node.Scalar(), node.as<double>()});
+  if (node.IsScalar())
+    return numbers.push_back(
+        {static_cast<size_t>(node.Mark().pos), node.Scalar(), node.as<double>()});
   for (const auto& entry : node) collect_numbers(node.IsMap() ? entry.second : entry, numbers);
 }
 
@@ -78,9 +83,11 @@ std::string apply(const std::string& text, const std::string& name, const Number
   });
   if (numbers.empty() || !in_place) {
     std::string known;
-    for (const std::string& field : number_fields(text, name)) known += (known.empty() ? "" : ", ") + field;
-    throw InputError(name, 0, o.field, std::string("no number here to ") + (o.scale ? "scale" : "set") +
-                                           "; the numbers of this file: " + known);
+    for (const std::string& field : number_fields(text, name))
+      known += (known.empty() ? "" : ", ") + field;
+    throw InputError(name, 0, o.field,
+                     std::string("no number here to ") + (o.scale ? "scale" : "set") +
+                         "; the numbers of this file: " + known);
   }
   // From the end, so the earlier positions stay valid.
   std::sort(numbers.begin(), numbers.end(),

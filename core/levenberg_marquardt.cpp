@@ -10,8 +10,9 @@
 namespace handover {
 namespace {
 
-Eigen::MatrixXd forward_difference_jacobian(const ResidualFunction& residuals, const Eigen::VectorXd& x,
-                                            const Eigen::VectorXd& r, double relative_step) {
+Eigen::MatrixXd forward_difference_jacobian(const ResidualFunction& residuals,
+                                            const Eigen::VectorXd& x, const Eigen::VectorXd& r,
+                                            double relative_step) {
   Eigen::MatrixXd jacobian(r.size(), x.size());
   Eigen::VectorXd shifted = x;
   for (int i = 0; i < x.size(); ++i) {
@@ -33,9 +34,11 @@ LevenbergMarquardtSummary levenberg_marquardt(const ResidualFunction& residuals,
   s.residuals = residuals(initial);
   if (s.residuals.size() < initial.size())
     throw std::invalid_argument("least squares needs at least as many residuals as parameters");
-  if (!s.residuals.allFinite()) throw std::invalid_argument("residuals are not finite at the start");
+  if (!s.residuals.allFinite())
+    throw std::invalid_argument("residuals are not finite at the start");
   s.initial_cost = s.final_cost = 0.5 * s.residuals.squaredNorm();
-  s.jacobian = forward_difference_jacobian(residuals, s.parameters, s.residuals, options.difference_step);
+  s.jacobian =
+      forward_difference_jacobian(residuals, s.parameters, s.residuals, options.difference_step);
   Eigen::MatrixXd normal = s.jacobian.transpose() * s.jacobian;
   Eigen::VectorXd gradient = s.jacobian.transpose() * s.residuals;
   double damping = options.initial_damping * normal.diagonal().maxCoeff();
@@ -57,7 +60,8 @@ LevenbergMarquardtSummary levenberg_marquardt(const ResidualFunction& residuals,
       const double previous_cost = s.final_cost;
       s.final_cost = candidate_cost;
       damping = std::max(damping / 3.0, 1e-15);
-      s.jacobian = forward_difference_jacobian(residuals, s.parameters, s.residuals, options.difference_step);
+      s.jacobian = forward_difference_jacobian(residuals, s.parameters, s.residuals,
+                                               options.difference_step);
       normal = s.jacobian.transpose() * s.jacobian;
       gradient = s.jacobian.transpose() * s.residuals;
       if (decrease <= options.relative_cost_tolerance * previous_cost) {
@@ -67,7 +71,8 @@ LevenbergMarquardtSummary levenberg_marquardt(const ResidualFunction& residuals,
     } else {
       damping *= 4.0;
     }
-    if (step.norm() <= options.relative_step_tolerance * (s.parameters.norm() + options.relative_step_tolerance)) {
+    if (step.norm() <=
+        options.relative_step_tolerance * (s.parameters.norm() + options.relative_step_tolerance)) {
       s.converged = true, s.termination = "step converged";
       break;
     }
@@ -78,7 +83,8 @@ LevenbergMarquardtSummary levenberg_marquardt(const ResidualFunction& residuals,
 
 Eigen::MatrixXd LevenbergMarquardtSummary::covariance() const {
   const double degrees_of_freedom = static_cast<double>(residuals.size() - parameters.size());
-  const double variance = degrees_of_freedom > 0 ? residuals.squaredNorm() / degrees_of_freedom : 0.0;
+  const double variance =
+      degrees_of_freedom > 0 ? residuals.squaredNorm() / degrees_of_freedom : 0.0;
   const Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
   return variance * normal.ldlt().solve(Eigen::MatrixXd::Identity(normal.rows(), normal.cols()));
 }

@@ -10,16 +10,16 @@ namespace handover {
 
 struct LevenbergMarquardtOptions {
   int max_iterations = 200;
-  double initial_damping = 1e-3;         // λ relative to the largest diagonal entry of JᵀJ
+  double initial_damping = 1e-3;           // λ relative to the largest diagonal entry of JᵀJ
   double relative_step_tolerance = 1e-10;  // stop when ‖Δθ‖ ≤ this · (‖θ‖ + this)
   double relative_cost_tolerance = 1e-14;  // stop when the cost falls by less than this, relatively
-  double difference_step = 1e-6;        // forward difference: h = this · max(|θ_i|, 1)
+  double difference_step = 1e-6;           // forward difference: h = this · max(|θ_i|, 1)
 };
 
 struct LevenbergMarquardtSummary {
   Eigen::VectorXd parameters;
   Eigen::VectorXd residuals;
-  Eigen::MatrixXd jacobian;  // at the optimum
+  Eigen::MatrixXd jacobian;   // at the optimum
   double initial_cost = 0.0;  // ½‖r‖²
   double final_cost = 0.0;
   int iterations = 0;

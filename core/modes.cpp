@@ -20,9 +20,7 @@ std::string join(const Names& names) {
 }  // namespace
 
 std::string_view to_string(GraspMode mode) { return kModeNames[static_cast<int>(mode)]; }
-std::string_view to_string(HandCommand command) {
-  return kCommandNames[static_cast<int>(command)];
-}
+std::string_view to_string(HandCommand command) { return kCommandNames[static_cast<int>(command)]; }
 
 std::optional<GraspMode> parse_grasp_mode(std::string_view text) {
   for (int i = 0; i < kGraspModeCount; ++i)

@@ -71,16 +71,17 @@ void check_windows(const ConfigMap& where, const std::string& key,
             [](const CommandWindow& a, const CommandWindow& b) { return a.start_s < b.start_s; });
   for (size_t i = 1; i < windows.size(); ++i)
     if (windows[i].start_s < windows[i - 1].start_s + windows[i - 1].duration_s)
-      throw where.error(key, "command windows overlap: " +
-                                 std::string(to_string(windows[i - 1].command)) + " and " +
-                                 std::string(to_string(windows[i].command)));
+      throw where.error(
+          key, "command windows overlap: " + std::string(to_string(windows[i - 1].command)) +
+                   " and " + std::string(to_string(windows[i].command)));
 }
 
 ExecutiveOptions read_executive(const ConfigMap& map, double duration_s) {
   ExecutiveOptions e;
   const std::string policy = map.text_or("policy", "scripted");
   if (!parse_policy(policy))
-    throw map.error("policy", "unknown policy '" + policy + "'; expected scripted or estimate-driven");
+    throw map.error("policy",
+                    "unknown policy '" + policy + "'; expected scripted or estimate-driven");
   e.policy = *parse_policy(policy);
   e.decision_time_s = map.number_or("decision_time_s", e.decision_time_s, {0.0, duration_s});
   e.decision_timeout_s = map.number_or("decision_timeout_s", e.decision_timeout_s, kNonNegative);
@@ -160,7 +161,8 @@ class TaskConfigReader {
       task.commands.push_back(window);
     }
     check_windows(root, "commands", task.commands);
-    if (root.has("executive")) task.executive = read_executive(root.map("executive"), task.duration_s);
+    if (root.has("executive"))
+      task.executive = read_executive(root.map("executive"), task.duration_s);
     apply_outcomes(task.outcomes, read_outcomes(root.map("outcomes")));
 
     ConfigMap scenarios = root.map("scenarios");

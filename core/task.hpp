@@ -34,11 +34,11 @@ class OutcomeTable {
 struct ExecutiveOptions {
   enum class Policy { scripted, estimate_driven };
   Policy policy = Policy::scripted;
-  double decision_time_s = 46.0;      // end of the pull-away: WAM2 decides here
-  double decision_timeout_s = 4.0;    // waits at most this long for a confident estimate
-  double probability_threshold = 0.9; // a mode this probable decides at once
-  double release_duration_s = 1.0;    // WAM2-OPEN window when aborting
-  double move_duration_s = 4.0;       // backing away after an abort or a failed grasp
+  double decision_time_s = 46.0;       // end of the pull-away: WAM2 decides here
+  double decision_timeout_s = 4.0;     // waits at most this long for a confident estimate
+  double probability_threshold = 0.9;  // a mode this probable decides at once
+  double release_duration_s = 1.0;     // WAM2-OPEN window when aborting
+  double move_duration_s = 4.0;        // backing away after an abort or a failed grasp
   Eigen::Vector3d wam1_retreat_m = Eigen::Vector3d(0.35, 0.0, 0.45);
   Eigen::Vector3d wam2_retreat_m = Eigen::Vector3d(0.65, 0.0, 0.40);
 };

@@ -16,15 +16,15 @@ std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const bool exists = std::filesystem::exists(path, ignored);
-    throw InputError(path, 0, "", exists ? "cannot open file for reading (permission denied?)"
-                                         : "cannot open file for reading: no such file");
+    throw InputError(path, 0, "",
+                     exists ? "cannot open file for reading (permission denied?)"
+                            : "cannot open file for reading: no such file");
   }
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, 0, "", "read error");
   return text.str();
 }
-
 
 std::string path_beside(const std::string& file, const std::string& relative) {
   const std::filesystem::path path(relative);

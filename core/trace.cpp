@@ -21,9 +21,9 @@ void read_vector(const CsvTable& table, const CsvRow& row, int first, Vec3& out)
 }  // namespace
 
 const std::vector<std::string>& trace_standard_columns() {
-  static const std::vector<std::string> columns = {
-      "time",    "pos_x",   "pos_y",   "pos_z",   "vel_x",   "vel_y",   "vel_z",  "xd1_x",
-      "xd1_y",   "xd1_z",   "xd2_x",   "xd2_y",   "xd2_z",   "command", "mode"};
+  static const std::vector<std::string> columns = {"time",  "pos_x", "pos_y", "pos_z",   "vel_x",
+                                                   "vel_y", "vel_z", "xd1_x", "xd1_y",   "xd1_z",
+                                                   "xd2_x", "xd2_y", "xd2_z", "command", "mode"};
   return columns;
 }
 
@@ -64,8 +64,8 @@ Trace parse_trace(std::string_view text, const std::string& name) {
     for (size_t i = 0; i < standard.size(); ++i)
       if (i >= table.header.size() || table.header[i] != standard[i])
         throw InputError(name, 1, standard[i],
-                         "header must start with the standard columns; expected '" +
-                             standard[i] + "' as column " + std::to_string(i + 1));
+                         "header must start with the standard columns; expected '" + standard[i] +
+                             "' as column " + std::to_string(i + 1));
   }
   Trace trace;
   trace.extra_columns.assign(table.header.begin() + kStandardColumnCount, table.header.end());
@@ -84,16 +84,16 @@ Trace parse_trace(std::string_view text, const std::string& name) {
     if (const std::string& text = row.fields[kCommandColumn]; !text.empty()) {
       sample.command = parse_hand_command(text);
       if (!sample.command)
-        throw InputError(name, row.line, "command",
-                         "unknown command '" + text + "'; expected blank or one of " +
-                             hand_command_names());
+        throw InputError(
+            name, row.line, "command",
+            "unknown command '" + text + "'; expected blank or one of " + hand_command_names());
     }
     if (const std::string& text = row.fields[kModeColumn]; !text.empty()) {
       sample.mode = parse_grasp_mode(text);
       if (!sample.mode)
-        throw InputError(name, row.line, "mode",
-                         "unknown mode '" + text + "'; expected blank or one of " +
-                             grasp_mode_names());
+        throw InputError(
+            name, row.line, "mode",
+            "unknown mode '" + text + "'; expected blank or one of " + grasp_mode_names());
     }
     for (size_t column = kStandardColumnCount; column < table.header.size(); ++column)
       trace.extra_values.push_back(parse_number(table, row, static_cast<int>(column)));

@@ -14,12 +14,12 @@ using Vec3 = Eigen::Vector3d;
 
 struct TraceSample {
   double time_s = 0.0;
-  Vec3 position_m = Vec3::Zero();          // WAM2's endpoint as its encoders see it
-  Vec3 velocity_m_per_s = Vec3::Zero();    // likewise
-  Vec3 setpoint1_m = Vec3::Zero();         // x_d1, WAM1's endpoint set point
-  Vec3 setpoint2_m = Vec3::Zero();         // x_d2
-  std::optional<HandCommand> command;      // set on every sample of a command's window
-  std::optional<GraspMode> mode;           // true grasp mode; unknown on hardware traces
+  Vec3 position_m = Vec3::Zero();        // WAM2's endpoint as its encoders see it
+  Vec3 velocity_m_per_s = Vec3::Zero();  // likewise
+  Vec3 setpoint1_m = Vec3::Zero();       // x_d1, WAM1's endpoint set point
+  Vec3 setpoint2_m = Vec3::Zero();       // x_d2
+  std::optional<HandCommand> command;    // set on every sample of a command's window
+  std::optional<GraspMode> mode;         // true grasp mode; unknown on hardware traces
 };
 
 struct Trace {

@@ -11,7 +11,10 @@ namespace {
 
 double component(const TraceSample& s, int column) {  // standard numeric column 1..12
   const int i = column - 1;
-  const Vec3& v = i < 3 ? s.position_m : i < 6 ? s.velocity_m_per_s : i < 9 ? s.setpoint1_m : s.setpoint2_m;
+  const Vec3& v = i < 3   ? s.position_m
+                  : i < 6 ? s.velocity_m_per_s
+                  : i < 9 ? s.setpoint1_m
+                          : s.setpoint2_m;
   return v[i % 3];
 }
 

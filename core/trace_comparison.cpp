@@ -45,8 +45,10 @@ std::vector<bool> steady_rows(const Trace& trace, const ComparisonOptions& optio
   for (size_t row = 1; row < trace.samples.size(); ++row) {
     const TraceSample& s = trace.samples[row];
     const TraceSample& previous = trace.samples[row - 1];
-    if ((s.setpoint1_m - previous.setpoint1_m).lpNorm<Eigen::Infinity>() > options.still_tolerance_m ||
-        (s.setpoint2_m - previous.setpoint2_m).lpNorm<Eigen::Infinity>() > options.still_tolerance_m)
+    if ((s.setpoint1_m - previous.setpoint1_m).lpNorm<Eigen::Infinity>() >
+            options.still_tolerance_m ||
+        (s.setpoint2_m - previous.setpoint2_m).lpNorm<Eigen::Infinity>() >
+            options.still_tolerance_m)
       last_move_s = s.time_s;
     steady[row] = s.time_s - last_move_s >= options.settle_time_s - 1e-9;
   }
@@ -83,7 +85,8 @@ TraceComparison compare_traces(const Trace& first, const Trace& second,
   for (size_t k = 0; k < aligned.first_rows.size(); ++k) {
     const TraceSample& a = first.samples[aligned.first_rows[k]];
     const TraceSample& b = aligned.second.samples[k];
-    if (k == 0) current = {a.mode, a.time_s, a.time_s, {}};
+    if (k == 0)
+      current = {a.mode, a.time_s, a.time_s, {}};
     else if (a.mode != current.mode) {
       close_segment(a.time_s);
       current = {a.mode, a.time_s, a.time_s, {}};
@@ -112,8 +115,10 @@ std::string TraceComparison::BriefReport() const {
     text << compared_signals()[i] << "   " << std::fixed;
     text.precision(6);
     text << d.rms << "     " << d.max_abs << "     ";
-    if (d.steady_offset) text << *d.steady_offset << " (" << d.steady_samples << " samples)";
-    else text << "none (no steady samples)";
+    if (d.steady_offset)
+      text << *d.steady_offset << " (" << d.steady_samples << " samples)";
+    else
+      text << "none (no steady samples)";
     text << '\n' << std::defaultfloat;
     text.precision(4);
   }

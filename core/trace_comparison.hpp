@@ -15,10 +15,10 @@ struct ComparisonOptions {
   // See trace_signal(). A position, not "speed": the velocity's largest features are the transients
   // at grasp changes, whose instants differ from run to run and drag the correlation peak off.
   std::string lag_signal = "pos_x";
-  double max_lag_s = 2.0;            // lags tried: ±this, in steps of the first trace's period
+  double max_lag_s = 2.0;  // lags tried: ±this, in steps of the first trace's period
   // A sample is steady when both set points have not moved for this long before it.
   double settle_time_s = 2.0;
-  double still_tolerance_m = 1e-9;   // a set point that moves less than this is still
+  double still_tolerance_m = 1e-9;  // a set point that moves less than this is still
 };
 
 inline constexpr int kComparedSignalCount = 6;

@@ -20,7 +20,8 @@ Trace resample(const Trace& trace, const std::vector<double>& times_s) {
     if (!out.samples.empty() && !(t > out.samples.back().time_s))
       throw std::invalid_argument("resampling times must increase strictly");
     if (t < samples.front().time_s || t > samples.back().time_s)
-      throw std::invalid_argument("resampling time " + std::to_string(t) + " s lies outside the trace (" +
+      throw std::invalid_argument("resampling time " + std::to_string(t) +
+                                  " s lies outside the trace (" +
                                   std::to_string(samples.front().time_s) + " to " +
                                   std::to_string(samples.back().time_s) + " s)");
     while (samples[upper].time_s < t) ++upper;

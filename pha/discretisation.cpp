@@ -19,7 +19,8 @@ class Components {
   std::vector<int> parent_;
 };
 
-BlockMatrix slice(const Eigen::MatrixXd& m, const std::vector<int>& rows, const std::vector<int>& cols) {
+BlockMatrix slice(const Eigen::MatrixXd& m, const std::vector<int>& rows,
+                  const std::vector<int>& cols) {
   BlockMatrix out(rows.size(), cols.size());
   for (size_t r = 0; r < rows.size(); ++r)
     for (size_t c = 0; c < cols.size(); ++c) out(r, c) = m(rows[r], cols[c]);
@@ -52,7 +53,8 @@ DiscreteMode discretise_mode(const ModeDynamics& dynamics, const Eigen::MatrixXd
   return mode;
 }
 
-std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(const PhaModel& model) {
+std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(
+    const PhaModel& model) {
   const int n = model.state_size(), p = model.observation_size();
   Components components(n + p);
   auto couple_states = [&](const Eigen::MatrixXd& m) {

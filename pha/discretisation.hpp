@@ -14,8 +14,8 @@ inline constexpr int kMaxBlockSize = 6;  // states or observations in one indepe
 inline constexpr int kMaxBlocks = 6;
 
 using BlockVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBlockSize, 1>;
-using BlockMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBlockSize,
-                                  kMaxBlockSize>;
+using BlockMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBlockSize, kMaxBlockSize>;
 
 struct DiscreteMode {
   Eigen::MatrixXd Ad;  // x_{k+1} = Ad x_k + Bd u_k + cd + w_k,  w_k ~ N(0, Qd)
@@ -28,10 +28,10 @@ struct DiscreteMode {
 struct StateBlock {
   std::vector<int> states;
   std::vector<int> observations;
-  BlockMatrix C;                 // observations × states of this block
-  BlockMatrix R;                 // observation noise of this block
-  std::vector<BlockMatrix> Ad;   // per mode
-  std::vector<BlockMatrix> Qd;   // per mode
+  BlockMatrix C;                // observations × states of this block
+  BlockMatrix R;                // observation noise of this block
+  std::vector<BlockMatrix> Ad;  // per mode
+  std::vector<BlockMatrix> Qd;  // per mode
   BlockMatrix initial_covariance;
 };
 
@@ -50,6 +50,7 @@ DiscreteMode discretise_mode(const ModeDynamics& dynamics, const Eigen::MatrixXd
 
 // Groups states (and observations) into independent blocks from the sparsity of every mode's
 // A, of Q_c, C, R and the prior covariance.
-std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(const PhaModel& model);
+std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(
+    const PhaModel& model);
 
 }  // namespace handover

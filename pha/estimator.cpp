@@ -33,10 +33,14 @@ bool plausibly_positive_definite(const BlockMatrix& covariance) {
 
 const char* to_string(Recovery recovery) {
   switch (recovery) {
-    case Recovery::none: return "none";
-    case Recovery::likelihood_underflow: return "likelihood_underflow";
-    case Recovery::covariance_lost: return "covariance_lost";
-    case Recovery::non_finite_estimate: return "non_finite_estimate";
+    case Recovery::none:
+      return "none";
+    case Recovery::likelihood_underflow:
+      return "likelihood_underflow";
+    case Recovery::covariance_lost:
+      return "covariance_lost";
+    case Recovery::non_finite_estimate:
+      return "non_finite_estimate";
   }
   return "unknown";
 }
@@ -85,7 +89,8 @@ HybridGaussian HybridEstimator::condition_prior(
       g.mean[i] = model_.model.initial_state_mean[block.states[i]];
     g.covariance = block.initial_covariance;
     BlockVector y(block.observations.size());
-    for (size_t i = 0; i < block.observations.size(); ++i) y[i] = observation[block.observations[i]];
+    for (size_t i = 0; i < block.observations.size(); ++i)
+      y[i] = observation[block.observations[i]];
     kalman_update(g, y, block.C, block.R);
   }
   return gaussian;
@@ -196,7 +201,8 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
     outcome_pending_[h.mode] += w * h.pending;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
       const auto& states = model_.blocks[b].states;
-      for (size_t i = 0; i < states.size(); ++i) e.state_mean[states[i]] += w * h.gaussian.blocks[b].mean[i];
+      for (size_t i = 0; i < states.size(); ++i)
+        e.state_mean[states[i]] += w * h.gaussian.blocks[b].mean[i];
     }
   }
   // Mixture covariance: Σ w (P + (m − m̄)(m − m̄)ᵀ), within blocks; the spread of means couples
@@ -224,7 +230,8 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
 std::unique_ptr<HybridEstimator> make_estimator(const std::string& name, const DiscreteModel& model,
                                                 const EstimatorOptions& options) {
   const bool fixed = options.fixed_size_blocks;
-  if (name == "kbest") return std::make_unique<KBestEstimator>(model, KBestOptions{options.k, {}, fixed});
+  if (name == "kbest")
+    return std::make_unique<KBestEstimator>(model, KBestOptions{options.k, {}, fixed});
   if (name == "kbest-merge")
     return std::make_unique<KBestEstimator>(
         model, KBestOptions{options.k, options.merge_history_steps, fixed});

@@ -21,7 +21,8 @@ struct HybridGaussian {
 };
 
 // One mode trajectory: its current mode, log posterior weight, the probability that the current
-// command's outcome is still to come (carried inside the hypothesis, MODEL.md), and its Gaussian.
+// command's outcome is still to come (carried inside the hypothesis, docs/model.md), and its
+// Gaussian.
 struct Hypothesis {
   int mode = 0;
   double log_weight = 0.0;
@@ -41,22 +42,25 @@ enum class Recovery {
 const char* to_string(Recovery recovery);
 
 struct EstimateStep {
-  int map_mode = 0;                       // argmax of the mode marginals
-  Eigen::VectorXd mode_probabilities;     // marginal probability of each mode
-  Eigen::VectorXd state_mean;             // MMSE estimate of the continuous state
-  Eigen::MatrixXd state_covariance;       // its covariance (mixture, spread of means included)
-  double captured_mass = 1.0;  // share of all successors' weight the kept hypotheses hold
+  int map_mode = 0;                    // argmax of the mode marginals
+  Eigen::VectorXd mode_probabilities;  // marginal probability of each mode
+  Eigen::VectorXd state_mean;          // MMSE estimate of the continuous state
+  Eigen::MatrixXd state_covariance;    // its covariance (mixture, spread of means included)
+  double captured_mass = 1.0;          // share of all successors' weight the kept hypotheses hold
   int hypotheses = 0;
   Recovery recovered = Recovery::none;  // this step re-initialised from its observation
 };
 
-// When a command's single outcome falls inside its window (MODEL.md): with N = the model's
+// When a command's single outcome falls inside its window (docs/model.md): with N = the model's
 // window length in steps, the j-th step of a command's run (j = 0..N−1) takes the outcome
 // with hazard 1/(N − j), so that the outcome step is uniform over the window.
 class CommandClock {
  public:
   explicit CommandClock(int window_steps) : window_steps_(window_steps) {}
-  void reset() { previous_ = -1; step_in_run_ = 0; }
+  void reset() {
+    previous_ = -1;
+    step_in_run_ = 0;
+  }
   // Registers the command in force over the coming step (−1: none): whether a new run starts
   // and the hazard of a pending outcome at this step.
   StepCommand advance(int command);
@@ -69,9 +73,9 @@ class CommandClock {
 
 // What make_estimator passes on; each estimator reads the fields it needs.
 struct EstimatorOptions {
-  int k = 20;                    // kbest, kbest-merge: hypotheses kept per step
-  int merge_history_steps = 2;   // kbest-merge: earlier modes two trajectories must share to merge
-  bool fixed_size_blocks = true; // fixed-size Kalman arithmetic for 2-state blocks (the fast path)
+  int k = 20;                     // kbest, kbest-merge: hypotheses kept per step
+  int merge_history_steps = 2;    // kbest-merge: earlier modes two trajectories must share to merge
+  bool fixed_size_blocks = true;  // fixed-size Kalman arithmetic for 2-state blocks (the fast path)
 };
 
 class HybridEstimator {
@@ -118,7 +122,7 @@ class HybridEstimator {
   void recover(Recovery reason, const Eigen::Ref<const Eigen::VectorXd>& observation);
 
   bool fixed_size_blocks_;
-  std::vector<BlockVector> forcing_;        // per mode and block: Bd u + cd for this step
+  std::vector<BlockVector> forcing_;  // per mode and block: Bd u + cd for this step
   std::array<BlockVector, kMaxBlocks> observation_;
   Eigen::VectorXd deviation_;  // scratch for summarise()
   // Per mode, the probability that the current command's outcome is still to come (filled by

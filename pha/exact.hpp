@@ -14,8 +14,7 @@ class ExactEstimator final : public HybridEstimator {
   std::string name() const override { return "exact"; }
 
  private:
-  void do_initialise(const HybridGaussian& gaussian,
-                     const Eigen::VectorXd& mode_probabilities,
+  void do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& mode_probabilities,
                      const Eigen::VectorXd& outcome_pending) override;
   void do_step(int command) override;
 

@@ -1,6 +1,6 @@
 #pragma once
 // The common part of IMM and GPB2: one moment-matched Gaussian per augmented discrete state
-// (mode, pending/done), the exact discrete transitions between them (MODEL.md's "outcome once,
+// (mode, pending/done), the exact discrete transitions between them (docs/model.md's "outcome once,
 // at a uniformly unknown step of the window" holds exactly, as in the exact estimator). The two
 // differ only in when they merge: IMM before the Kalman step (mixing), GPB2 after it.
 #include "pha/estimator.hpp"
@@ -25,11 +25,10 @@ class FlaggedMixtureEstimator : public HybridEstimator {
 
   std::vector<Hypothesis> states_;  // indexed by flagged_state(); log weight −∞: impossible
   std::vector<Hypothesis> next_;
-  Eigen::MatrixXd transition_;      // transition_(from, to) over augmented states, this step
+  Eigen::MatrixXd transition_;  // transition_(from, to) over augmented states, this step
 
  private:
-  void do_initialise(const HybridGaussian& gaussian,
-                     const Eigen::VectorXd& mode_probabilities,
+  void do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& mode_probabilities,
                      const Eigen::VectorXd& outcome_pending) override;
 
   std::vector<double> component_log_weights_;

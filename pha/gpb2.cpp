@@ -31,9 +31,9 @@ void Gpb2Estimator::do_step(int command) {
     for (int from = 0; from < n; ++from) {
       const size_t pair = static_cast<size_t>(from) * modes + next.mode;
       if (transition_(from, to) > 0.0)
-        add_component(states_[from].log_weight + std::log(transition_(from, to)) +
-                          log_likelihoods_[pair],
-                      filtered_[pair]);
+        add_component(
+            states_[from].log_weight + std::log(transition_(from, to)) + log_likelihoods_[pair],
+            filtered_[pair]);
     }
     next.log_weight = merge_components(next.gaussian);
   }

@@ -13,7 +13,8 @@ void ImmEstimator::do_step(int command) {
     // match of the states that lead to it, weighted the same way.
     for (int from = 0; from < n; ++from)
       if (transition_(from, to) > 0.0)
-        add_component(states_[from].log_weight + std::log(transition_(from, to)), states_[from].gaussian);
+        add_component(states_[from].log_weight + std::log(transition_(from, to)),
+                      states_[from].gaussian);
     Hypothesis& next = next_[to];
     const double log_prior = merge_components(next.gaussian);
     next.log_weight = std::isfinite(log_prior) ? log_prior + propagate(next.gaussian, next.mode)

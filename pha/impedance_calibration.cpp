@@ -17,14 +17,15 @@ namespace {
 
 struct Segment {
   size_t first = 0;
-  size_t last = 0;  // inclusive
+  size_t last = 0;    // inclusive
   bool held = false;  // mode WAM2 (else empty)
 };
 
 // θ = [m2 (if fitted), K_P2 (3), K_D2 (3), b (3), then x0, v0 (6) per segment].
 class Parameterisation {
  public:
-  Parameterisation(bool mass_fitted, double held_mass_kg) : mass_fitted_(mass_fitted), held_mass_kg_(held_mass_kg) {}
+  Parameterisation(bool mass_fitted, double held_mass_kg)
+      : mass_fitted_(mass_fitted), held_mass_kg_(held_mass_kg) {}
   int physical() const { return mass_fitted_ ? 10 : 9; }
   Eigen::VectorXd pack(const ImpedanceEstimate& e) const {
     Eigen::VectorXd theta(physical());
@@ -50,7 +51,8 @@ class Parameterisation {
   double held_mass_kg_;  // m2 when it is not fitted
 };
 
-std::vector<Segment> find_segments(const Trace& trace, const std::vector<std::optional<GraspMode>>& modes,
+std::vector<Segment> find_segments(const Trace& trace,
+                                   const std::vector<std::optional<GraspMode>>& modes,
                                    double minimum_s) {
   std::vector<Segment> segments;
   size_t start = 0;
@@ -72,15 +74,18 @@ Eigen::VectorXd inputs_at(const TraceSample& s) {
 
 }  // namespace
 
-CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std::optional<GraspMode>>& modes,
+CalibrationSummary calibrate_impedance(const Trace& trace,
+                                       const std::vector<std::optional<GraspMode>>& modes,
                                        const ImpedanceParameters& initial,
                                        const CalibrationOptions& options) {
-  if (modes.size() != trace.samples.size()) throw std::invalid_argument("one mode per sample is needed");
+  if (modes.size() != trace.samples.size())
+    throw std::invalid_argument("one mode per sample is needed");
   if (trace.samples.size() < 3) throw std::invalid_argument("calibration needs at least 3 samples");
   const double step_s = trace.samples[1].time_s - trace.samples[0].time_s;
   for (size_t k = 1; k < trace.samples.size(); ++k)
     if (std::abs(trace.samples[k].time_s - trace.samples[k - 1].time_s - step_s) > 1e-6 * step_s)
-      throw std::invalid_argument("calibration needs evenly spaced samples; resample the trace first");
+      throw std::invalid_argument(
+          "calibration needs evenly spaced samples; resample the trace first");
   const std::vector<Segment> segments = find_segments(trace, modes, options.minimum_segment_s);
   if (options.substeps < 1) throw std::invalid_argument("substeps must be at least 1");
   if (segments.empty())
@@ -91,9 +96,9 @@ CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std
   const Parameterisation parameterisation(any_held, initial.wam2_mass_kg);
 
   Eigen::VectorXd theta(parameterisation.physical() + 6 * segments.size());
-  theta.head(parameterisation.physical()) = parameterisation.pack(
-      {initial.wam2_mass_kg, initial.wam2_stiffness_N_per_m, initial.wam2_damping_N_s_per_m,
-       Eigen::Vector3d::Zero()});
+  theta.head(parameterisation.physical()) =
+      parameterisation.pack({initial.wam2_mass_kg, initial.wam2_stiffness_N_per_m,
+                             initial.wam2_damping_N_s_per_m, Eigen::Vector3d::Zero()});
   for (size_t j = 0; j < segments.size(); ++j) {
     const TraceSample& s = trace.samples[segments[j].first];
     theta.segment<6>(parameterisation.physical() + 6 * j) << s.position_m, s.velocity_m_per_s;
@@ -107,13 +112,15 @@ CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std
   auto residuals = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     Eigen::VectorXd r(6 * samples);
     const ImpedanceEstimate e = parameterisation.unpack(x.head(parameterisation.physical()));
-    if (!(e.wam2_mass_kg > 0.0) || !(e.stiffness_N_per_m.minCoeff() > 0.0) || !(e.damping_N_s_per_m.minCoeff() > 0.0))
+    if (!(e.wam2_mass_kg > 0.0) || !(e.stiffness_N_per_m.minCoeff() > 0.0) ||
+        !(e.damping_N_s_per_m.minCoeff() > 0.0))
       return r.setConstant(std::numeric_limits<double>::infinity());
     ImpedanceParameters p = initial;
     p.wam2_mass_kg = e.wam2_mass_kg;
     p.wam2_stiffness_N_per_m = e.stiffness_N_per_m;
     p.wam2_damping_N_s_per_m = e.damping_N_s_per_m;
-    const std::vector<ModeDynamics> dynamics = impedance_mode_dynamics(p, options.object_mass_kg, e.bias_force_N);
+    const std::vector<ModeDynamics> dynamics =
+        impedance_mode_dynamics(p, options.object_mass_kg, e.bias_force_N);
     const Eigen::MatrixXd no_noise = Eigen::MatrixXd::Zero(6, 6);
     const double substep_s = step_s / options.substeps;
     const DiscreteMode empty = discretise_mode(dynamics[0], no_noise, substep_s);
@@ -127,13 +134,15 @@ CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std
           // Catmull-Rom through the samples around the step: the set points are smooth curves.
           const size_t last = trace.samples.size() - 1;
           const Eigen::VectorXd before = inputs_at(trace.samples[k >= 2 ? k - 2 : 0]);
-          const Eigen::VectorXd from = inputs_at(trace.samples[k - 1]), to = inputs_at(trace.samples[k]);
+          const Eigen::VectorXd from = inputs_at(trace.samples[k - 1]),
+                                to = inputs_at(trace.samples[k]);
           const Eigen::VectorXd after = inputs_at(trace.samples[std::min(k + 1, last)]);
           for (int sub = 0; sub < options.substeps; ++sub) {
             const double w = (sub + 0.5) / options.substeps;  // input at the substep's middle
             const Eigen::VectorXd u =
-                from + 0.5 * w * ((to - before) + w * ((2.0 * before - 5.0 * from + 4.0 * to - after) +
-                                                       w * (3.0 * (from - to) + after - before)));
+                from + 0.5 * w *
+                           ((to - before) + w * ((2.0 * before - 5.0 * from + 4.0 * to - after) +
+                                                 w * (3.0 * (from - to) + after - before)));
             state = d.Ad * state + d.Bd * u + d.cd;
           }
         }
@@ -151,8 +160,10 @@ CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std
   summary.mass_fitted = any_held;
   summary.segments = static_cast<int>(segments.size());
   summary.samples = samples;
-  summary.estimate = parameterisation.unpack(summary.solver.parameters.head(parameterisation.physical()));
-  summary.standard_error = parameterisation.unpack(summary.solver.standard_errors().head(parameterisation.physical()));
+  summary.estimate =
+      parameterisation.unpack(summary.solver.parameters.head(parameterisation.physical()));
+  summary.standard_error =
+      parameterisation.unpack(summary.solver.standard_errors().head(parameterisation.physical()));
   if (!any_held) summary.standard_error.wam2_mass_kg = 0.0;
   return summary;
 }
@@ -168,10 +179,14 @@ std::string CalibrationSummary::BriefReport() const {
   };
   text << "Calibrated on " << segments << " mode segments (" << samples << " samples). "
        << solver.BriefReport() << "\n  m2    = " << estimate.wam2_mass_kg;
-  if (mass_fitted) text << " ± " << standard_error.wam2_mass_kg << " kg\n";
-  else text << " kg (held: no WAM2 segment, so the mass scale is not identifiable)\n";
-  text << "  K_P2  = " << axes(estimate.stiffness_N_per_m, standard_error.stiffness_N_per_m) << " N/m\n"
-       << "  K_D2  = " << axes(estimate.damping_N_s_per_m, standard_error.damping_N_s_per_m) << " N s/m\n"
+  if (mass_fitted)
+    text << " ± " << standard_error.wam2_mass_kg << " kg\n";
+  else
+    text << " kg (held: no WAM2 segment, so the mass scale is not identifiable)\n";
+  text << "  K_P2  = " << axes(estimate.stiffness_N_per_m, standard_error.stiffness_N_per_m)
+       << " N/m\n"
+       << "  K_D2  = " << axes(estimate.damping_N_s_per_m, standard_error.damping_N_s_per_m)
+       << " N s/m\n"
        << "  bias  = " << axes(estimate.bias_force_N, standard_error.bias_force_N) << " N";
   return text.str();
 }

@@ -20,12 +20,13 @@
 namespace handover {
 
 struct CalibrationOptions {
-  double object_mass_kg = 2.05;         // the object WAM2 holds in its WAM2 segments
-  double minimum_segment_s = 2.0;       // shorter mode segments are not used
-  double position_sigma_m = 0.001;      // residual weights: the encoders' noise
+  double object_mass_kg = 2.05;     // the object WAM2 holds in its WAM2 segments
+  double minimum_segment_s = 2.0;   // shorter mode segments are not used
+  double position_sigma_m = 0.001;  // residual weights: the encoders' noise
   double velocity_sigma_m_per_s = 0.01;
   // Each step is simulated in this many substeps with the set points interpolated between
-  // samples (Catmull-Rom): holding them over a 0.1 s step biases K_D2 by about 8 % under fast moves.
+  // samples (Catmull-Rom): holding them over a 0.1 s step biases K_D2 by about 8 % under fast
+  // moves.
   int substeps = 10;
   LevenbergMarquardtOptions solver;
 };
@@ -51,7 +52,8 @@ struct CalibrationSummary {
 // `modes`: per sample, WAM2's mode (the trace's true mode or an estimator's MAP mode); segments in
 // empty and WAM2 are used. Starts from `initial` (its WAM1 values are not used). Throws
 // std::invalid_argument when the samples are not evenly spaced or no segment is long enough.
-CalibrationSummary calibrate_impedance(const Trace& trace, const std::vector<std::optional<GraspMode>>& modes,
+CalibrationSummary calibrate_impedance(const Trace& trace,
+                                       const std::vector<std::optional<GraspMode>>& modes,
                                        const ImpedanceParameters& initial,
                                        const CalibrationOptions& options = {});
 

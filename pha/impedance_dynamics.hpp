@@ -1,6 +1,6 @@
 #pragma once
-// Eqs. 4-6 of the paper (x_d1 in eq. 6, MODEL.md erratum) as linear dynamics per mode, shared by
-// the impedance PHA model and its calibration.
+// Eqs. 4-6 of the paper (x_d1 in eq. 6, docs/model.md erratum) as linear dynamics per mode, shared
+// by the impedance PHA model and its calibration.
 #include <vector>
 
 #include "core/impedance_parameters.hpp"

@@ -17,7 +17,8 @@ BlockVector block_observation(const StateBlock& block, const Eigen::VectorXd& ob
 
 }  // namespace
 
-InnovationConsistency innovation_consistency(const DiscreteModel& model, const EstimatorInputs& inputs,
+InnovationConsistency innovation_consistency(const DiscreteModel& model,
+                                             const EstimatorInputs& inputs,
                                              const std::vector<int>& modes,
                                              const ConsistencyOptions& options) {
   const size_t samples = inputs.times_s.size();
@@ -53,7 +54,8 @@ InnovationConsistency innovation_consistency(const DiscreteModel& model, const E
       for (size_t i = 0; i < block.states.size(); ++i) block_forcing[i] = forcing[block.states[i]];
       kalman_predict(gaussians[b], block.Ad[modes[k]], block_forcing, block.Qd[modes[k]]);
       double block_nis = 0.0;
-      kalman_update(gaussians[b], block_observation(block, observation), block.C, block.R, block_nis);
+      kalman_update(gaussians[b], block_observation(block, observation), block.C, block.R,
+                    block_nis);
       step_nis += block_nis;
     }
     result.nis.push_back(step_nis);
@@ -62,11 +64,13 @@ InnovationConsistency innovation_consistency(const DiscreteModel& model, const E
   double sum = 0.0;
   for (double value : result.nis) sum += value;
   result.mean_nis = sum / result.steps;
-  const boost::math::chi_squared distribution(static_cast<double>(result.steps) * result.observation_size);
+  const boost::math::chi_squared distribution(static_cast<double>(result.steps) *
+                                              result.observation_size);
   const double tail = 0.5 * (1.0 - options.confidence);
   result.lower_bound = boost::math::quantile(distribution, tail) / result.steps;
   result.upper_bound = boost::math::quantile(distribution, 1.0 - tail) / result.steps;
-  result.consistent = result.mean_nis >= result.lower_bound && result.mean_nis <= result.upper_bound;
+  result.consistent =
+      result.mean_nis >= result.lower_bound && result.mean_nis <= result.upper_bound;
   return result;
 }
 
@@ -75,8 +79,10 @@ std::string InnovationConsistency::BriefReport() const {
   text.precision(4);
   text << "Mean NIS " << mean_nis << " over " << steps << " steps (p = " << observation_size
        << "); " << confidence * 100.0 << " % interval [" << lower_bound << ", " << upper_bound
-       << "]: the model is " << (consistent ? "consistent" : "NOT consistent")
-       << " with the trace" << (consistent ? "." : (mean_nis > upper_bound ? " (innovations too large)." : " (innovations too small)."));
+       << "]: the model is " << (consistent ? "consistent" : "NOT consistent") << " with the trace"
+       << (consistent ? "."
+                      : (mean_nis > upper_bound ? " (innovations too large)."
+                                                : " (innovations too small)."));
   return text.str();
 }
 

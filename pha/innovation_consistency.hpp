@@ -23,7 +23,7 @@ struct InnovationConsistency {
   double upper_bound = 0.0;  // likewise at (1 + confidence)/2
   bool consistent = false;   // mean NIS within the bounds
   double confidence = 0.95;
-  std::vector<double> nis;   // per step
+  std::vector<double> nis;  // per step
 
   std::string BriefReport() const;
 };
@@ -31,7 +31,8 @@ struct InnovationConsistency {
 // Filters `inputs` with the model in `modes[k]` (model mode index per sample; the mode of the
 // step that ends at sample k is modes[k]), inputs held at the mean of each step's two samples as
 // the estimators do. Throws std::invalid_argument for a mode index out of range.
-InnovationConsistency innovation_consistency(const DiscreteModel& model, const EstimatorInputs& inputs,
+InnovationConsistency innovation_consistency(const DiscreteModel& model,
+                                             const EstimatorInputs& inputs,
                                              const std::vector<int>& modes,
                                              const ConsistencyOptions& options = {});
 

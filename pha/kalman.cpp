@@ -17,8 +17,8 @@ using Sized = Eigen::Matrix<double, Rows, Cols, Eigen::ColMajor,
 }  // namespace
 
 template <int S, int P>
-void kalman_predict_sized(BlockGaussian& g, const BlockMatrix& Ad_block,
-                          const BlockVector& forcing, const BlockMatrix& Qd) {
+void kalman_predict_sized(BlockGaussian& g, const BlockMatrix& Ad_block, const BlockVector& forcing,
+                          const BlockMatrix& Qd) {
   const Sized<S, S> Ad = Ad_block;
   Sized<S, 1> mean = forcing;
   mean.noalias() += Ad * Sized<S, 1>(g.mean);
@@ -65,15 +65,19 @@ double kalman_update_sized(BlockGaussian& g, const BlockVector& y, const BlockMa
   updated.noalias() = left * I_KC.transpose();
   updated.noalias() += KR * gain.transpose();
   g.covariance = updated;
-  return -0.5 * (whitened.squaredNorm() + log_determinant +
-                 static_cast<double>(innovation_covariance.rows()) * std::log(2.0 * std::numbers::pi));
+  return -0.5 *
+         (whitened.squaredNorm() + log_determinant +
+          static_cast<double>(innovation_covariance.rows()) * std::log(2.0 * std::numbers::pi));
 }
 
-template void kalman_predict_sized<Eigen::Dynamic, Eigen::Dynamic>(BlockGaussian&, const BlockMatrix&,
-                                                                   const BlockVector&, const BlockMatrix&);
-template double kalman_update_sized<Eigen::Dynamic, Eigen::Dynamic>(BlockGaussian&, const BlockVector&,
-                                                                    const BlockMatrix&, const BlockMatrix&,
-                                                                    double*);
+template void kalman_predict_sized<Eigen::Dynamic, Eigen::Dynamic>(BlockGaussian&,
+                                                                   const BlockMatrix&,
+                                                                   const BlockVector&,
+                                                                   const BlockMatrix&);
+template double kalman_update_sized<Eigen::Dynamic, Eigen::Dynamic>(BlockGaussian&,
+                                                                    const BlockVector&,
+                                                                    const BlockMatrix&,
+                                                                    const BlockMatrix&, double*);
 template void kalman_predict_sized<2, 2>(BlockGaussian&, const BlockMatrix&, const BlockVector&,
                                          const BlockMatrix&);
 template double kalman_update_sized<2, 2>(BlockGaussian&, const BlockVector&, const BlockMatrix&,

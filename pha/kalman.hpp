@@ -27,8 +27,8 @@ double kalman_update(BlockGaussian& gaussian, const BlockVector& observation, co
 // the capacity). Instantiated for <Dynamic, Dynamic> (the functions above) and <2, 2> (one axis
 // of position and velocity, observed): the estimators' fast path for such blocks.
 template <int States, int Observations>
-void kalman_predict_sized(BlockGaussian& gaussian, const BlockMatrix& Ad, const BlockVector& forcing,
-                          const BlockMatrix& Qd);
+void kalman_predict_sized(BlockGaussian& gaussian, const BlockMatrix& Ad,
+                          const BlockVector& forcing, const BlockMatrix& Qd);
 template <int States, int Observations>
 double kalman_update_sized(BlockGaussian& gaussian, const BlockVector& observation,
                            const BlockMatrix& C, const BlockMatrix& R,

@@ -50,13 +50,13 @@ void KBestEstimator::do_step(int command) {
   const uint64_t modes = static_cast<uint64_t>(model_.model.mode_count());
   successors_.clear();
   for (const Hypothesis& h : hypotheses_)
-    visit_carried_successors(model_.model, step, h.mode, h.pending,
-                             [&](int to, double probability, double pending) {
-                               const uint64_t recent =
-                                   merge_modulus_ ? (h.recent_modes * modes + to) % merge_modulus_ : 0;
-                               successors_.push_back({to, h.log_weight + std::log(probability),
-                                                      pending, h.gaussian, recent});
-                             });
+    visit_carried_successors(
+        model_.model, step, h.mode, h.pending, [&](int to, double probability, double pending) {
+          const uint64_t recent =
+              merge_modulus_ ? (h.recent_modes * modes + to) % merge_modulus_ : 0;
+          successors_.push_back(
+              {to, h.log_weight + std::log(probability), pending, h.gaussian, recent});
+        });
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) {
     Hypothesis& s = successors_[i];
@@ -84,7 +84,8 @@ void KBestEstimator::merge_shared_histories() {
       ++end;
     if (end - first > 1) {
       double largest = -std::numeric_limits<double>::infinity();
-      for (size_t i = first; i < end; ++i) largest = std::max(largest, successors_[order_[i]].log_weight);
+      for (size_t i = first; i < end; ++i)
+        largest = std::max(largest, successors_[order_[i]].log_weight);
       if (std::isfinite(largest)) {
         components_.clear();
         double weight_sum = 0.0, pending_sum = 0.0;
@@ -114,8 +115,8 @@ void KBestEstimator::merge_shared_histories() {
 void KBestEstimator::keep_best(double total_log_weight) {
   order_.resize(successors_.size());
   std::iota(order_.begin(), order_.end(), 0);
-  const size_t live = static_cast<size_t>(std::count_if(
-      log_weights_.begin(), log_weights_.end(), [](double w) { return std::isfinite(w); }));
+  const size_t live = static_cast<size_t>(std::count_if(log_weights_.begin(), log_weights_.end(),
+                                                        [](double w) { return std::isfinite(w); }));
   const size_t kept = std::min<size_t>(k_, std::max<size_t>(live, 1));
   // Ties broken by index, so the kept set never depends on the sort's internals.
   std::partial_sort(order_.begin(), order_.begin() + kept, order_.end(), [&](int a, int b) {

@@ -25,15 +25,14 @@ class KBestEstimator final : public HybridEstimator {
   int k() const { return k_; }
 
  private:
-  void do_initialise(const HybridGaussian& gaussian,
-                     const Eigen::VectorXd& mode_probabilities,
+  void do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& mode_probabilities,
                      const Eigen::VectorXd& outcome_pending) override;
   void do_step(int command) override;
   void merge_shared_histories();
   void keep_best(double total_log_weight);
 
   int k_;
-  uint64_t merge_modulus_ = 0;          // mode count^(history + 1); 0: no merging
+  uint64_t merge_modulus_ = 0;  // mode count^(history + 1); 0: no merging
   std::vector<Hypothesis> hypotheses_;
   std::vector<Hypothesis> successors_;  // capacity k × modes, reserved once
   std::vector<double> log_weights_;     // scratch, same capacity

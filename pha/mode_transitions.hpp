@@ -1,6 +1,6 @@
 #pragma once
 // The discrete part of one estimator step, shared by every estimator: Table 1's outcome applied
-// once per command at a uniformly unknown step of its window (MODEL.md, CommandClock), in two
+// once per command at a uniformly unknown step of its window (docs/model.md, CommandClock), in two
 // equivalent forms. The flag form keeps "pending/done" as an explicit discrete state (exact, IMM,
 // GPB2); the carried form keeps the pending probability inside one hypothesis (k-best).
 #include <Eigen/Core>

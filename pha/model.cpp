@@ -39,7 +39,8 @@ void check_symmetric(const ConfigMap& map, const std::string& key, const Eigen::
                      bool definite) {
   if (!m.isApprox(m.transpose(), 1e-12) && (m - m.transpose()).norm() > 1e-15)
     throw map.error(key, "covariance must be symmetric");
-  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
+  const double smallest =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
   if (definite ? !(smallest > 0.0) : smallest < -1e-12 * std::max(1.0, m.norm()))
     throw map.error(key, definite ? "covariance must be positive definite"
                                   : "covariance must be positive semi-definite");
@@ -59,13 +60,13 @@ Eigen::MatrixXd read_transition(const ConfigMap& map, const std::vector<std::str
       sum += p[to];
     }
     if (std::abs(sum - 1.0) > kRowSumTolerance)
-      throw map.error(from, "transition probabilities must sum to 1, they sum to " +
-                                std::to_string(sum));
+      throw map.error(from,
+                      "transition probabilities must sum to 1, they sum to " + std::to_string(sum));
   }
   return matrix;
 }
 
-// Eqs. 4-6 of the paper (x_d1 in eq. 6, MODEL.md erratum), per axis, state [x, ẋ] for x,y,z.
+// Eqs. 4-6 of the paper (x_d1 in eq. 6, docs/model.md erratum), per axis, state [x, ẋ] for x,y,z.
 void build_impedance(PhaModel& model, const ConfigMap& dynamics,
                      std::optional<double> object_mass_kg) {
   if (model.modes != std::vector<std::string>{"empty", "WAM2", "both"})
@@ -76,8 +77,8 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
   const double object_mass =
       object_mass_kg ? *object_mass_kg : dynamics.number("object_mass_kg", kNonNegative);
   if (object_mass_kg) dynamics.has("object_mass_kg");  // overridden, but still a known key
-  const double acceleration_density = dynamics.number("process_acceleration_density_m2_per_s3",
-                                                      kNonNegative);
+  const double acceleration_density =
+      dynamics.number("process_acceleration_density_m2_per_s3", kNonNegative);
   const Eigen::Vector3d bias_force =
       dynamics.has("bias_force_N") ? dynamics.vector3("bias_force_N") : Eigen::Vector3d::Zero();
   const ConfigMap observation = dynamics.map("observation_noise");
@@ -108,8 +109,8 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
 
 void build_linear(PhaModel& model, const ConfigMap& dynamics) {
   model.state_names = read_names(dynamics, "states");
-  model.input_columns = dynamics.has("inputs") ? read_names(dynamics, "inputs")
-                                               : std::vector<std::string>{};
+  model.input_columns =
+      dynamics.has("inputs") ? read_names(dynamics, "inputs") : std::vector<std::string>{};
   model.observation_columns = read_names(dynamics, "observations");
   const int n = model.state_size(), m = model.input_size(), p = model.observation_size();
   const ConfigMap modes = dynamics.map("modes");
@@ -120,9 +121,9 @@ void build_linear(PhaModel& model, const ConfigMap& dynamics) {
     ModeDynamics d;
     d.A = mode.matrix("A", n, n);
     d.B = m > 0 ? mode.matrix("B", n, m) : Eigen::MatrixXd::Zero(n, 0);
-    d.c = mode.has("c") ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
-                              mode.numbers("c", n).data(), n))
-                        : Eigen::VectorXd::Zero(n);
+    d.c = mode.has("c")
+              ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(mode.numbers("c", n).data(), n))
+              : Eigen::VectorXd::Zero(n);
     mode.reject_unknown_keys();
     model.dynamics.push_back(d);
   }
@@ -143,16 +144,19 @@ std::vector<ModeDynamics> impedance_mode_dynamics(const ImpedanceParameters& p, 
   for (int mode = 0; mode < 3; ++mode) {
     const bool held = mode != 0, both = mode == 2;
     const double mass = p.wam2_mass_kg + (held ? object_mass : 0.0) + (both ? p.wam1_mass_kg : 0.0);
-    ModeDynamics d{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), Eigen::VectorXd::Zero(6)};
+    ModeDynamics d{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6),
+                   Eigen::VectorXd::Zero(6)};
     for (int i = 0; i < 3; ++i) {
       d.A(i, 3 + i) = 1.0;
-      d.A(3 + i, i) = -(p.wam2_stiffness_N_per_m[i] + (both ? p.wam1_stiffness_N_per_m[i] : 0.0)) / mass;
-      d.A(3 + i, 3 + i) = -(p.wam2_damping_N_s_per_m[i] + (both ? p.wam1_damping_N_s_per_m[i] : 0.0)) / mass;
-      d.B(3 + i, 3 + i) = p.wam2_stiffness_N_per_m[i] / mass;                  // K_P2 x_d2
-      if (both) d.B(3 + i, i) = p.wam1_stiffness_N_per_m[i] / mass;           // K_P1 x_d1
+      d.A(3 + i, i) =
+          -(p.wam2_stiffness_N_per_m[i] + (both ? p.wam1_stiffness_N_per_m[i] : 0.0)) / mass;
+      d.A(3 + i, 3 + i) =
+          -(p.wam2_damping_N_s_per_m[i] + (both ? p.wam1_damping_N_s_per_m[i] : 0.0)) / mass;
+      d.B(3 + i, 3 + i) = p.wam2_stiffness_N_per_m[i] / mass;        // K_P2 x_d2
+      if (both) d.B(3 + i, i) = p.wam1_stiffness_N_per_m[i] / mass;  // K_P1 x_d1
       d.c(3 + i) = bias_force_N[i] / mass;
     }
-    if (held) d.c(5) -= object_mass * p.gravity_m_per_s2 / mass;              // −m_obj g e_k
+    if (held) d.c(5) -= object_mass * p.gravity_m_per_s2 / mass;  // −m_obj g e_k
     modes.push_back(d);
   }
   return modes;
@@ -174,9 +178,13 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
 
   const ConfigMap dynamics = root.map("dynamics");
   const std::string type = dynamics.text("type");
-  if (type == "impedance") build_impedance(model, dynamics, object_mass_kg);
-  else if (type == "linear") build_linear(model, dynamics);
-  else throw dynamics.error("type", "unknown dynamics type '" + type + "'; expected impedance or linear");
+  if (type == "impedance")
+    build_impedance(model, dynamics, object_mass_kg);
+  else if (type == "linear")
+    build_linear(model, dynamics);
+  else
+    throw dynamics.error("type",
+                         "unknown dynamics type '" + type + "'; expected impedance or linear");
   dynamics.reject_unknown_keys();
   check_symmetric(dynamics, "process_noise_density", model.process_noise_density, false);
   check_symmetric(dynamics, "observation_noise", model.observation_noise, true);
@@ -193,7 +201,8 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
     }
     const int command = model.command_index(name);
     if (command < 0)
-      throw transitions.error(name, "unknown command '" + name + "'; known: " + joined(model.commands));
+      throw transitions.error(name,
+                              "unknown command '" + name + "'; known: " + joined(model.commands));
     const ConfigMap rows = transitions.map(name);
     model.transitions[command] = read_transition(rows, model.modes);
     rows.reject_unknown_keys();
@@ -204,13 +213,14 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
   double sum = 0.0;
   for (const std::string& name : initial.keys()) {
     const int mode = model.mode_index(name);
-    if (mode < 0) throw initial.error(name, "unknown mode '" + name + "'; known: " + joined(model.modes));
+    if (mode < 0)
+      throw initial.error(name, "unknown mode '" + name + "'; known: " + joined(model.modes));
     model.initial_mode_probabilities[mode] = initial.number(name, kProbability);
     sum += model.initial_mode_probabilities[mode];
   }
   if (std::abs(sum - 1.0) > kRowSumTolerance)
-    throw root.error("initial_mode_probabilities", "probabilities must sum to 1, they sum to " +
-                                                       std::to_string(sum));
+    throw root.error("initial_mode_probabilities",
+                     "probabilities must sum to 1, they sum to " + std::to_string(sum));
   root.reject_unknown_keys();
   return model;
 }

@@ -38,15 +38,16 @@ nlohmann::json to_json(const EstimateScore& score, const std::vector<std::string
   json["map_error_percent"] = score.map_error_percent;
   nlohmann::json confusion;
   for (int t = 0; t < score.confusion.rows(); ++t)
-    for (int m = 0; m < score.confusion.cols(); ++m) confusion[modes[t]][modes[m]] = score.confusion(t, m);
+    for (int m = 0; m < score.confusion.cols(); ++m)
+      confusion[modes[t]][modes[m]] = score.confusion(t, m);
   json["confusion_true_by_map"] = confusion;
   json["transitions"] = nlohmann::json::array();
   for (const TransitionDelay& d : score.delays)
-    json["transitions"].push_back({{"time_s", d.time_s},
-                                   {"from", modes[d.from]},
-                                   {"to", modes[d.to]},
-                                   {"detection_delay_s", d.delay_s ? nlohmann::json(*d.delay_s)
-                                                                   : nlohmann::json(nullptr)}});
+    json["transitions"].push_back(
+        {{"time_s", d.time_s},
+         {"from", modes[d.from]},
+         {"to", modes[d.to]},
+         {"detection_delay_s", d.delay_s ? nlohmann::json(*d.delay_s) : nlohmann::json(nullptr)}});
   return json;
 }
 

@@ -28,8 +28,8 @@ struct EstimateScore {
 };
 
 // Throws std::invalid_argument if no step has a true mode.
-EstimateScore score_estimates(const std::vector<EstimateRow>& rows, const std::vector<int>& true_modes,
-                              int mode_count);
+EstimateScore score_estimates(const std::vector<EstimateRow>& rows,
+                              const std::vector<int>& true_modes, int mode_count);
 
 nlohmann::json to_json(const EstimateScore& score, const std::vector<std::string>& modes);
 

@@ -36,8 +36,10 @@ double TraceColumn::operator()(const Trace& trace, size_t row) const {
   if (extra_ >= 0) return trace.extra(row, extra_);
   const TraceSample& s = trace.samples[row];
   const int i = standard_ - 1;
-  const Vec3& v = i < 3 ? s.position_m : i < 6 ? s.velocity_m_per_s : i < 9 ? s.setpoint1_m
-                                                                          : s.setpoint2_m;
+  const Vec3& v = i < 3   ? s.position_m
+                  : i < 6 ? s.velocity_m_per_s
+                  : i < 9 ? s.setpoint1_m
+                          : s.setpoint2_m;
   return v[i % 3];
 }
 
@@ -54,8 +56,9 @@ EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std:
     if (s.command) {
       command = model.command_index(std::string(to_string(*s.command)));
       if (command < 0)
-        throw InputError(file, static_cast<int>(row) + 2, "command",
-                         "command '" + std::string(to_string(*s.command)) + "' is not in the model");
+        throw InputError(
+            file, static_cast<int>(row) + 2, "command",
+            "command '" + std::string(to_string(*s.command)) + "' is not in the model");
     }
     inputs.commands.push_back(command);
     inputs.true_modes.push_back(s.mode ? model.mode_index(std::string(to_string(*s.mode))) : -1);
@@ -66,7 +69,8 @@ EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std:
     if (std::abs(dt - step) > 1e-6 * step)
       throw InputError(file, static_cast<int>(row) + 2, "time",
                        "samples must be " + format_number(step) +
-                           " s apart (the model's step); found a gap of " + format_number(dt) + " s");
+                           " s apart (the model's step); found a gap of " + format_number(dt) +
+                           " s");
   }
   return inputs;
 }

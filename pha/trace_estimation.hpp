@@ -23,15 +23,16 @@ class TraceColumn {
 
 struct EstimatorInputs {
   std::vector<double> times_s;
-  std::vector<int> commands;       // model command index per sample, −1 for none
-  Eigen::MatrixXd inputs;          // m × samples
-  Eigen::MatrixXd observations;    // p × samples
-  std::vector<int> true_modes;     // model mode index per sample, −1 where unknown
+  std::vector<int> commands;     // model command index per sample, −1 for none
+  Eigen::MatrixXd inputs;        // m × samples
+  Eigen::MatrixXd observations;  // p × samples
+  std::vector<int> true_modes;   // model mode index per sample, −1 where unknown
 };
 
 // Reads what the model needs from the trace; throws InputError naming the trace file and the
 // missing column, command or mode.
-EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace, const std::string& trace_file);
+EstimatorInputs bind_trace(const PhaModel& model, const Trace& trace,
+                           const std::string& trace_file);
 
 struct EstimateRow {
   double time_s = 0.0;

@@ -19,16 +19,17 @@ int rhs_trampoline(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-int jacobian_trampoline(realtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user,
-                        N_Vector, N_Vector, N_Vector) {
+int jacobian_trampoline(realtype t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user, N_Vector,
+                        N_Vector, N_Vector) {
   const auto* system = static_cast<const OdeSystem*>(user);
   system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(jacobian));
   return 0;
 }
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("CVODE ") + what + " failed (flag " +
-                                         std::to_string(flag) + ")");
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE ") + what + " failed (flag " +
+                             std::to_string(flag) + ")");
 }
 
 }  // namespace
@@ -38,13 +39,16 @@ bool OdeSystem::jacobian(double, const double*, double*) const { return false; }
 IntegratorOptions read_integrator_options(const ConfigMap& map) {
   IntegratorOptions options;
   const std::string method = map.text_or("method", "bdf");
-  if (method == "bdf") options.method = IntegratorOptions::Method::bdf;
-  else if (method == "adams") options.method = IntegratorOptions::Method::adams;
-  else throw map.error("method", "unknown method '" + method + "'; expected bdf or adams");
-  options.relative_tolerance = map.number_or("relative_tolerance", options.relative_tolerance,
-                                             {1e-14, 1e-2});
-  options.absolute_tolerance = map.number_or("absolute_tolerance", options.absolute_tolerance,
-                                             {1e-16, 1e-2});
+  if (method == "bdf")
+    options.method = IntegratorOptions::Method::bdf;
+  else if (method == "adams")
+    options.method = IntegratorOptions::Method::adams;
+  else
+    throw map.error("method", "unknown method '" + method + "'; expected bdf or adams");
+  options.relative_tolerance =
+      map.number_or("relative_tolerance", options.relative_tolerance, {1e-14, 1e-2});
+  options.absolute_tolerance =
+      map.number_or("absolute_tolerance", options.absolute_tolerance, {1e-16, 1e-2});
   options.max_step_s = map.number_or("max_step_s", options.max_step_s, kNonNegative);
   options.max_steps = map.integer_or("max_steps", static_cast<int>(options.max_steps), {1, 1e9});
   map.reject_unknown_keys();
@@ -73,15 +77,16 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, int size,
   check(SUNContext_Create(nullptr, &h.context), "SUNContext_Create");
   h.state = N_VNew_Serial(size, h.context);
   N_VConst(0.0, h.state);
-  h.memory = CVodeCreate(options.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS,
-                         h.context);
+  h.memory =
+      CVodeCreate(options.method == IntegratorOptions::Method::bdf ? CV_BDF : CV_ADAMS, h.context);
   if (!h.state || !h.memory) throw std::runtime_error("CVODE: out of memory");
   check(CVodeInit(h.memory, rhs_trampoline, 0.0, h.state), "CVodeInit");
   check(CVodeSetUserData(h.memory, const_cast<OdeSystem*>(&system)), "CVodeSetUserData");
   check(CVodeSStolerances(h.memory, options.relative_tolerance, options.absolute_tolerance),
         "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(h.memory, options.max_steps), "CVodeSetMaxNumSteps");
-  if (options.max_step_s > 0) check(CVodeSetMaxStep(h.memory, options.max_step_s), "CVodeSetMaxStep");
+  if (options.max_step_s > 0)
+    check(CVodeSetMaxStep(h.memory, options.max_step_s), "CVodeSetMaxStep");
   h.matrix = SUNDenseMatrix(size, size, h.context);
   h.solver = SUNLinSol_Dense(h.state, h.matrix, h.context);
   check(CVodeSetLinearSolver(h.memory, h.solver, h.matrix), "CVodeSetLinearSolver");

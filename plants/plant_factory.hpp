@@ -35,6 +35,9 @@ class PlantFactory {
   std::string config_text_;  // empty for replay
 };
 
+// The shipped task a plant runs when none is given: task.yaml, task_arm.yaml or task_bullet.yaml.
+std::string default_task_path(const std::string& plant_name);
+
 // PlantFactory(name, config_path).make().
 PlantChoice make_plant(const std::string& name, const std::string& config_path);
 

@@ -42,7 +42,10 @@ std::optional<NumberOverride> plant_override(const std::string& name, double val
 
 const std::vector<ParameterSpec>& campaign_parameters() {
   static const std::vector<ParameterSpec> specs = {
-      {"object_mass_kg", std::nullopt, {0.0, 100.0}, "mass of the object handed over (known to the estimator)"},
+      {"object_mass_kg",
+       std::nullopt,
+       {0.0, 100.0},
+       "mass of the object handed over (known to the estimator)"},
       {"fault.dropout_start_s", std::nullopt, kNonNegative, "start of a sensor dropout"},
       {"fault.dropout_duration_s", 0.0, kNonNegative, "length of a sensor dropout (0: none)"},
       {"fault.glitch_time_s", std::nullopt, kNonNegative, "time of a one-sample encoder glitch"},
@@ -52,7 +55,9 @@ const std::vector<ParameterSpec>& campaign_parameters() {
   return specs;
 }
 
-CampaignConfig CampaignConfig::load(const std::string& path) { return parse(read_text_file(path), path); }
+CampaignConfig CampaignConfig::load(const std::string& path) {
+  return parse(read_text_file(path), path);
+}
 
 CampaignConfig CampaignConfig::parse(const std::string& text, const std::string& path) {
   CampaignConfig c;
@@ -79,7 +84,8 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
   }
   c.policy = root.text_or("policy", "");
   if (!c.policy.empty() && !parse_policy(c.policy))
-    throw root.error("policy", "unknown policy '" + c.policy + "'; expected scripted or estimate-driven");
+    throw root.error("policy",
+                     "unknown policy '" + c.policy + "'; expected scripted or estimate-driven");
   c.scenarios = root.text_list("scenarios");
   if (c.scenarios.empty()) throw root.error("scenarios", "expected at least one scenario");
   if (root.has("parameters")) {
@@ -87,24 +93,28 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
     for (const std::string& name : parameters.keys()) {
       if (const auto o = plant_override(name, 1.0)) {
         // plant.<field> sets a number of the plant's config, plant_scale.<field> scales it.
-        Distribution distribution = Distribution::read(parameters, name, o->scale ? std::optional(1.0) : std::nullopt,
-                                                       o->scale ? kNonNegative : Range{});
+        Distribution distribution =
+            Distribution::read(parameters, name, o->scale ? std::optional(1.0) : std::nullopt,
+                               o->scale ? kNonNegative : Range{});
         check_plant_parameter(*plant, parameters, name, distribution);
         c.parameters.emplace(name, std::move(distribution));
         continue;
       }
       const auto& specs = campaign_parameters();
-      auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& s) { return s.name == name; });
+      auto spec = std::find_if(specs.begin(), specs.end(),
+                               [&](const ParameterSpec& s) { return s.name == name; });
       if (spec == specs.end()) {
         std::string known;
         for (const ParameterSpec& s : specs) known += s.name + ", ";
-        throw parameters.error(name, "unknown parameter '" + name + "'; known: " + known + kSetPrefix +
-                                         "<a number of the plant's config>, " + kScalePrefix + "<the same, scaled>");
+        throw parameters.error(name, "unknown parameter '" + name + "'; known: " + known +
+                                         kSetPrefix + "<a number of the plant's config>, " +
+                                         kScalePrefix + "<the same, scaled>");
       }
       c.parameters.emplace(name, Distribution::read(parameters, name, spec->nominal, spec->range));
     }
   }
-  for (const std::string& suite : root.text_list("suites")) c.suites.push_back(path_beside(path, suite));
+  for (const std::string& suite : root.text_list("suites"))
+    c.suites.push_back(path_beside(path, suite));
   c.confidence = root.number_or("confidence", c.confidence, {0.5, 0.999999});
   c.trials = static_cast<uint64_t>(root.integer_or("trials", 0, {0, 1e9}));
   c.target_half_width = root.number_or("target_half_width", 0.0, {0.0, 0.5});
@@ -113,7 +123,8 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
     SequentialCampaignOptions sequential;
     sequential.property = s.text("property");
     sequential.test.threshold = s.number("threshold", {0.0, 1.0});
-    sequential.test.indifference = s.number_or("indifference", sequential.test.indifference, {1e-6, 0.5});
+    sequential.test.indifference =
+        s.number_or("indifference", sequential.test.indifference, {1e-6, 0.5});
     sequential.test.alpha = s.number_or("alpha", sequential.test.alpha, {1e-9, 0.5});
     sequential.test.beta = s.number_or("beta", sequential.test.beta, {1e-9, 0.5});
     sequential.max_trials = static_cast<uint64_t>(s.integer_or("max_trials", 100000, {1, 1e9}));

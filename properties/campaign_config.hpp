@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "campaign/campaign_runner.hpp"
+#include "campaign/distribution.hpp"
 #include "core/config_overrides.hpp"
-#include "properties/campaign_runner.hpp"
-#include "properties/distribution.hpp"
 
 namespace handover {
 
@@ -60,8 +60,8 @@ struct CampaignConfig {
 // plant's config; none for the other parameters.
 std::optional<NumberOverride> plant_override(const std::string& name, double value);
 
-// The parameters other than the plant's a campaign may draw, with the fault-free value shrinking moves toward
-// (none: not shrunk) and the allowed range.
+// The parameters other than the plant's a campaign may draw, with the fault-free value shrinking
+// moves toward (none: not shrunk) and the allowed range.
 struct ParameterSpec {
   std::string name;
   std::optional<double> nominal;

@@ -11,7 +11,8 @@ namespace handover {
 nlohmann::json CampaignFalsification::to_json() const {
   return {{"property", property},
           {"trial", trial},
-          {"robustness", std::isfinite(robustness) ? nlohmann::json(robustness) : nlohmann::json(nullptr)},
+          {"robustness",
+           std::isfinite(robustness) ? nlohmann::json(robustness) : nlohmann::json(nullptr)},
           {"falsified", robustness < 0.0},
           {"parameters", parameters},
           {"varied", varied},
@@ -19,15 +20,16 @@ nlohmann::json CampaignFalsification::to_json() const {
           {"reproduce", reproduce}};
 }
 
-CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property, uint64_t trial,
-                              const FalsificationOptions& options) {
+CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property,
+                              uint64_t trial, const FalsificationOptions& options) {
   const TrialParameters drawn = campaign.draw_parameters(trial);
   std::vector<FalsificationBound> box;
   for (const auto& [name, distribution] : campaign.config().parameters)
     if (std::isfinite(distribution.lower()) && std::isfinite(distribution.upper()) &&
         distribution.lower() < distribution.upper())
       box.push_back({name, distribution.lower(), distribution.upper()});
-  if (box.empty()) throw std::invalid_argument("the campaign draws no parameter over a range to search");
+  if (box.empty())
+    throw std::invalid_argument("the campaign draws no parameter over a range to search");
   auto with = [&](const std::vector<double>& values) {
     TrialParameters p = drawn;
     for (size_t i = 0; i < box.size(); ++i) p[box[i].name] = values[i];
@@ -38,12 +40,15 @@ CampaignFalsification falsify(const HandoverCampaign& campaign, const std::strin
     const auto verdict = outcome.verdicts.find(property);
     if (verdict == outcome.verdicts.end()) {
       std::string known;
-      for (const auto& [name, holds] : outcome.verdicts) known += (known.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " + known);
+      for (const auto& [name, holds] : outcome.verdicts)
+        known += (known.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
+                                  known);
     }
     const nlohmann::json& margins = outcome.details["robustness"];
     if (margins.contains(property)) return margins[property].get<double>();
-    return verdict->second ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    return verdict->second ? std::numeric_limits<double>::infinity()
+                           : -std::numeric_limits<double>::infinity();
   };
   const FalsificationSummary summary = minimise_robustness(box, robustness, options);
   CampaignFalsification result;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "properties/falsification.hpp"
+#include "campaign/falsification.hpp"
 #include "properties/handover_campaign.hpp"
 
 namespace handover {
@@ -24,7 +24,7 @@ struct CampaignFalsification {
 
 // Throws std::invalid_argument when the campaign checks no such property or draws no parameter
 // over a range. A property that holds has robustness +inf where it has no finite margin.
-CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property, uint64_t trial,
-                              const FalsificationOptions& options);
+CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property,
+                              uint64_t trial, const FalsificationOptions& options);
 
 }  // namespace handover

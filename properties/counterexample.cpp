@@ -4,8 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include "campaign/shrink.hpp"
 #include "core/csv.hpp"
-#include "properties/shrink.hpp"
 
 namespace handover {
 namespace {
@@ -18,14 +18,16 @@ double distance_from_nominal(const CampaignConfig& config, const TrialParameters
     const auto value = parameters.find(name);
     if (!distribution.nominal() || value == parameters.end()) continue;
     const double width = distribution.upper() - distribution.lower();
-    if (width > 0.0 && std::isfinite(width)) distance += std::abs(value->second - *distribution.nominal()) / width;
+    if (width > 0.0 && std::isfinite(width))
+      distance += std::abs(value->second - *distribution.nominal()) / width;
   }
   return distance;
 }
 
 }  // namespace
 
-std::string reproduce_command(const CampaignConfig& config, uint64_t trial, const TrialParameters& p) {
+std::string reproduce_command(const CampaignConfig& config, uint64_t trial,
+                              const TrialParameters& p) {
   std::ostringstream command;
   command << "handover campaign " << config.file << " --trial " << trial;
   for (const auto& [name, value] : p) command << " --set " << name << '=' << format_number(value);
@@ -34,14 +36,15 @@ std::string reproduce_command(const CampaignConfig& config, uint64_t trial, cons
 }
 
 nlohmann::json Counterexample::to_json() const {
-  return {{"trial", trial},
-          {"property", property},
-          {"scenario", scenario},
-          {"robustness_at_start", robustness ? nlohmann::json(*robustness) : nlohmann::json(nullptr)},
-          {"original_parameters", original},
-          {"minimal_parameters", minimal},
-          {"shrink_evaluations", evaluations},
-          {"reproduce", reproduce}};
+  return {
+      {"trial", trial},
+      {"property", property},
+      {"scenario", scenario},
+      {"robustness_at_start", robustness ? nlohmann::json(*robustness) : nlohmann::json(nullptr)},
+      {"original_parameters", original},
+      {"minimal_parameters", minimal},
+      {"shrink_evaluations", evaluations},
+      {"reproduce", reproduce}};
 }
 
 std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
@@ -59,7 +62,9 @@ std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campa
       const double value = robustness.contains(property) ? robustness[property].get<double>()
                                                          : -std::numeric_limits<double>::infinity();
       const std::pair<double, double> key{
-          value, distance_from_nominal(campaign.config(), record.outcome.details["parameters"].get<TrialParameters>())};
+          value,
+          distance_from_nominal(campaign.config(),
+                                record.outcome.details["parameters"].get<TrialParameters>())};
       if (worst && !(key < worst_key)) continue;
       worst_key = key;
       worst = Counterexample{};

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/trial_log.hpp"
 #include "properties/handover_campaign.hpp"
-#include "properties/trial_log.hpp"
 
 namespace handover {
 
@@ -25,7 +25,8 @@ struct Counterexample {
 };
 
 // `handover campaign <file> --trial <trial> --set name=value ...`: the trial with these parameters.
-std::string reproduce_command(const CampaignConfig& config, uint64_t trial, const TrialParameters& parameters);
+std::string reproduce_command(const CampaignConfig& config, uint64_t trial,
+                              const TrialParameters& parameters);
 
 // The failing trial whose failing property has the lowest robustness; ties (every boolean
 // failure has robustness −∞) go to the trial whose parameters are nearest their nominal values

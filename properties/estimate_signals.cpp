@@ -53,8 +53,9 @@ void add_estimate_error(SignalTable* table) {
 void add_nees(SignalTable* table) {
   const std::vector<std::string> axes = {"x", "y", "z"};
   for (const std::string& s : axes)
-    for (const std::string& name : {kStatePrefix + s, kStatePrefix + ("v" + s), "true_" + s, "true_v" + s,
-                                    "cov_" + s + "_" + s, "cov_" + s + "_v" + s, "cov_v" + s + "_v" + s})
+    for (const std::string& name :
+         {kStatePrefix + s, kStatePrefix + ("v" + s), "true_" + s, "true_v" + s,
+          "cov_" + s + "_" + s, "cov_" + s + "_v" + s, "cov_v" + s + "_v" + s})
       if (table->numeric_index(name) < 0) return;
   std::vector<double> nees(table->size(), 0.0);
   for (const std::string& s : axes) {
@@ -68,7 +69,8 @@ void add_nees(SignalTable* table) {
     for (std::size_t i = 0; i < nees.size(); ++i) {
       const double ep = position[i] - true_position[i], ev = velocity[i] - true_velocity[i];
       // [ep ev] [a b; b c]⁻¹ [ep ev]ᵀ with the inverse [c −b; −b a] / (ac − b²).
-      nees[i] += (c[i] * ep * ep - 2.0 * b[i] * ep * ev + a[i] * ev * ev) / (a[i] * c[i] - b[i] * b[i]);
+      nees[i] +=
+          (c[i] * ep * ep - 2.0 * b[i] * ep * ev + a[i] * ev * ev) / (a[i] * c[i] - b[i] * b[i]);
     }
   }
   // Its mean over the samples of the trailing window (t − W, t]: a consistent estimator's
@@ -139,9 +141,9 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
                            "; estimates must come from this trace");
     const std::optional<GraspMode> mode = parse_grasp_mode(row.fields[map_column]);
     if (!mode)
-      throw InputError(estimates_path, row.line, "map_mode",
-                       "unknown mode '" + row.fields[map_column] + "'; expected one of " +
-                           grasp_mode_names());
+      throw InputError(
+          estimates_path, row.line, "map_mode",
+          "unknown mode '" + row.fields[map_column] + "'; expected one of " + grasp_mode_names());
     map_modes[i] = static_cast<int>(*mode);
   }
 

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "core/trace.hpp"
-#include "properties/signals.hpp"
+#include "stl/signals.hpp"
 
 namespace handover {
 

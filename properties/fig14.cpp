@@ -11,9 +11,9 @@
 #include <optional>
 #include <sstream>
 
+#include "campaign/statistics.hpp"
 #include "core/random.hpp"
 #include "pha/scoring.hpp"
-#include "properties/statistics.hpp"
 
 namespace handover {
 namespace {
@@ -52,8 +52,10 @@ void run_trial(const Plant& plant, double period, const Task& task, const PhaMod
     if (timed) result.estimator_seconds = result.steps * time_steps(*estimator, inputs);
     int detected = 0;
     for (const TransitionDelay& d : score.delays) {
-      if (d.delay_s) result.mean_delay_s += *d.delay_s, ++detected;
-      else ++result.undetected;
+      if (d.delay_s)
+        result.mean_delay_s += *d.delay_s, ++detected;
+      else
+        ++result.undetected;
     }
     if (detected > 0) result.mean_delay_s /= detected;
   }
@@ -68,9 +70,9 @@ std::vector<EstimatorVariant> comparison_variants(const EstimatorOptions& base) 
     options.k = k;
     variants.push_back({"kbest k=" + std::to_string(k), "kbest", options});
   }
-  variants.push_back({"kbest-merge k=" + std::to_string(base.k) + " h=" +
-                          std::to_string(base.merge_history_steps),
-                      "kbest-merge", base});
+  variants.push_back(
+      {"kbest-merge k=" + std::to_string(base.k) + " h=" + std::to_string(base.merge_history_steps),
+       "kbest-merge", base});
   variants.push_back({"imm", "imm", base});
   variants.push_back({"gpb2", "gpb2", base});
   return variants;
@@ -118,8 +120,7 @@ std::vector<Fig14Summary> run_fig14_variants(const Plant& plant, double period,
     const size_t c = i / trials, trial = i % trials;
     const CellSetup& s = setups[c];
     run_trial(plant, period, s.task, *s.model, *s.discrete, variants, variants.size() > 1,
-              summaries[0].cells[c].mass_kg,
-              s.seed, trial, &results[i * count]);
+              summaries[0].cells[c].mass_kg, s.seed, trial, &results[i * count]);
   });
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -135,7 +136,8 @@ std::vector<Fig14Summary> run_fig14_variants(const Plant& plant, double period,
         cell.estimator_seconds += r.estimator_seconds;
         cell.estimator_steps += r.steps;
       }
-      const MeanInterval interval = mean_confidence_interval(cell.error_percent, options.confidence);
+      const MeanInterval interval =
+          mean_confidence_interval(cell.error_percent, options.confidence);
       cell.mean_error_percent = interval.mean;
       // A percentage is never negative: clip the symmetric t interval at 0.
       cell.interval_low = std::max(0.0, interval.lower);
@@ -158,14 +160,16 @@ std::string comparison_table(const std::vector<EstimatorVariant>& variants,
   std::vector<std::string> scenarios;
   std::vector<double> masses;
   for (const Fig14Cell& c : summaries.front().cells) {
-    if (std::find(masses.begin(), masses.end(), c.mass_kg) == masses.end()) masses.push_back(c.mass_kg);
+    if (std::find(masses.begin(), masses.end(), c.mass_kg) == masses.end())
+      masses.push_back(c.mass_kg);
     if (std::find(scenarios.begin(), scenarios.end(), c.scenario) == scenarios.end())
       scenarios.push_back(c.scenario);
   }
   std::ostringstream text;
   text << std::fixed;
   for (const std::string& scenario : scenarios) {
-    text << "\n" << scenario << ": MAP error % / mean detection delay s, per object mass\n\n"
+    text << "\n"
+         << scenario << ": MAP error % / mean detection delay s, per object mass\n\n"
          << "| estimator |";
     for (double m : masses) text << ' ' << std::setprecision(3) << m << " kg |";
     text << " µs/step |\n|---|";
@@ -191,7 +195,8 @@ std::string Fig14Summary::table() const {
   std::vector<double> masses;
   std::vector<std::string> scenarios;
   for (const Fig14Cell& c : cells) {
-    if (std::find(masses.begin(), masses.end(), c.mass_kg) == masses.end()) masses.push_back(c.mass_kg);
+    if (std::find(masses.begin(), masses.end(), c.mass_kg) == masses.end())
+      masses.push_back(c.mass_kg);
     if (std::find(scenarios.begin(), scenarios.end(), c.scenario) == scenarios.end())
       scenarios.push_back(c.scenario);
   }

@@ -25,8 +25,8 @@ struct Fig14Options {
 struct Fig14Cell {
   std::string scenario;
   double mass_kg = 0.0;
-  std::vector<double> error_percent;          // per trial, in trial order
-  std::vector<double> mean_detection_delay_s; // per trial, mean over its detected transitions
+  std::vector<double> error_percent;           // per trial, in trial order
+  std::vector<double> mean_detection_delay_s;  // per trial, mean over its detected transitions
   int undetected_transitions = 0;
   double estimator_seconds = 0.0;  // thread CPU time in estimator steps (comparisons only)
   long estimator_steps = 0;
@@ -37,7 +37,7 @@ struct Fig14Cell {
 struct Fig14Summary {
   std::vector<Fig14Cell> cells;
   double wall_time_s = 0.0;
-  std::string table() const;  // scenarios as rows, masses as columns
+  std::string table() const;             // scenarios as rows, masses as columns
   double microseconds_per_step() const;  // thread CPU time per estimator step, over all cells
   nlohmann::json to_json(const Fig14Options& options) const;
 };

@@ -62,10 +62,11 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   const PlantChoice trial_plant = overrides.empty() ? PlantChoice{} : plant_.make(overrides);
   const PlantChoice& plant = overrides.empty() ? nominal_plant_ : trial_plant;
   const DiscreteModel model = discretise(PhaModel::load(config_.model, mass));
-  OnlineTrialOptions options{config_.estimator,
-                             {config_.k},
-                             trial_faults(parameters),
-                             value_or(parameters, "fault.command_delay_s", 0.0)};
+  OnlineTrialOptions options;
+  options.estimator = config_.estimator;
+  options.estimator_options.k = config_.k;
+  options.sensor_faults = trial_faults(parameters);
+  options.command_delay_s = value_or(parameters, "fault.command_delay_s", 0.0);
   result.run = run_online_trial(*plant.plant, plant.sample_period_s, task, model,
                                 {mass, config_.seed, trial}, options);
 

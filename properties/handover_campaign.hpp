@@ -8,8 +8,8 @@
 #include "core/task.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_config.hpp"
-#include "properties/online_trial.hpp"
 #include "properties/property_suite.hpp"
+#include "simulation/online_trial.hpp"
 
 namespace handover {
 

@@ -8,7 +8,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "properties/estimate_signals.hpp"
-#include "properties/robustness.hpp"
+#include "stl/robustness.hpp"
 
 namespace handover {
 namespace {
@@ -70,8 +70,8 @@ bool unknown(int category_index) { return category_index < 0; }
 
 bool has_true_mode(const SignalTable& table) {
   const int mode = table.mode_index("mode");
-  return mode >= 0 && std::none_of(table.mode(mode).indices.begin(),
-                                   table.mode(mode).indices.end(), unknown);
+  return mode >= 0 &&
+         std::none_of(table.mode(mode).indices.begin(), table.mode(mode).indices.end(), unknown);
 }
 
 // Why the property cannot be checked on this table, or empty when it can.
@@ -85,8 +85,8 @@ std::string reason_not_applicable(const Property& property, const SignalTable& t
   for (const FormulaNode& node : property.formula.nodes) {
     if (node.name.empty()) continue;
     const int mode = table.mode_index(node.name);
-    if (mode >= 0 && std::all_of(table.mode(mode).indices.begin(),
-                                 table.mode(mode).indices.end(), unknown))
+    if (mode >= 0 &&
+        std::all_of(table.mode(mode).indices.begin(), table.mode(mode).indices.end(), unknown))
       return "signal '" + node.name + "' is unknown at every sample";
     if (mode < 0 && table.numeric_index(node.name) < 0 && is_estimate_signal(node.name))
       return "signal '" + node.name + "' comes from estimates; no est.csv was given";
@@ -121,21 +121,26 @@ PropertySuite PropertySuite::load_text(const std::string& text, const std::strin
 
 const char* to_string(Verdict verdict) {
   switch (verdict) {
-    case Verdict::holds: return "holds";
-    case Verdict::fails: return "fails";
-    case Verdict::not_applicable: return "not applicable";
+    case Verdict::holds:
+      return "holds";
+    case Verdict::fails:
+      return "fails";
+    case Verdict::not_applicable:
+      return "not applicable";
   }
   return "?";
 }
 
 int SuiteSummary::count(Verdict verdict) const {
-  return static_cast<int>(std::count_if(results.begin(), results.end(),
-                                        [&](const PropertyResult& r) { return r.verdict == verdict; }));
+  return static_cast<int>(
+      std::count_if(results.begin(), results.end(),
+                    [&](const PropertyResult& r) { return r.verdict == verdict; }));
 }
 
 std::string SuiteSummary::BriefReport() const {
   std::size_t name_width = 8;
-  for (const PropertyResult& result : results) name_width = std::max(name_width, result.name.size());
+  for (const PropertyResult& result : results)
+    name_width = std::max(name_width, result.name.size());
   char line[512];
   std::string report = "Suite '" + suite_name + "':\n";
   std::snprintf(line, sizeof line, "  %-*s  %-14s  %10s  %s\n", static_cast<int>(name_width),

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "properties/formula.hpp"
-#include "properties/signals.hpp"
+#include "stl/formula.hpp"
+#include "stl/signals.hpp"
 
 namespace handover {
 

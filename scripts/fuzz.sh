@@ -1,21 +1,18 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz with clang, ASan and UBSan into build-fuzz/ and runs
-# each for the given seconds (default 60) from its seed corpus; fails on the first crash, hang,
-# leak or sanitizer report. New inputs go to build-fuzz/corpus/<target>, crashers to
-# build-fuzz/crashes/<target>. Usage: scripts/fuzz.sh [seconds]
+# Runs every libFuzzer target of tests/fuzz for the given seconds (default 60) from its seed
+# corpus; fails on the first crash, hang, leak or sanitizer report. The targets come from the
+# asan preset's build (clang, ASan + UBSan, libraries instrumented for coverage), built here
+# when absent. New inputs go to build-asan/corpus/<target>, crashers to build-asan/crashes/<target>.
+# Usage: scripts/fuzz.sh [seconds]
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="$root/build-fuzz"
-targets=(fuzz_trace fuzz_task fuzz_model fuzz_formula fuzz_property_suite fuzz_plant_config fuzz_import_mapping
-         fuzz_campaign)
-
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++ -DHANDOVER_BUILD_FUZZERS=ON \
-  -DHANDOVER_BUILD_TESTS=OFF -DHANDOVER_BUILD_BENCHMARKS=OFF \
-  "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
-  >/dev/null
-cmake --build "$build" --target fuzzers -j "${FUZZ_JOBS:-1}"
+build="$root/build-asan"
+cd "$root"
+[ -f "$build/build.ninja" ] || cmake --preset asan >/dev/null
+cmake --build --preset asan --target fuzzers -j "${FUZZ_JOBS:-2}"
+# The targets are those tests/fuzz/CMakeLists.txt declares: the list is kept there only.
+mapfile -t targets < <(cd "$build/bin" && ls fuzz_* | sort)
 
 status=0
 for target in "${targets[@]}"; do

@@ -9,4 +9,4 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libcli11-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev \
   liborocos-kdl-dev libbullet-dev libbullet-extras-dev \
   libboost-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy clang \
-  libfuzzer-14-dev >/dev/null
+  libfuzzer-14-dev clang-format >/dev/null

@@ -1,8 +1,13 @@
 include(GoogleTest)
 
 # One test executable per source folder; each test file mirrors one source file.
+option(HANDOVER_BUILD_SLOW_TESTS "Build the tests labelled slow (the asan preset leaves them out)" ON)
+
 function(handover_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES;ENVIRONMENT" ${ARGN})
+  if(ARG_LABEL STREQUAL "slow" AND NOT HANDOVER_BUILD_SLOW_TESTS)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -21,7 +26,12 @@ function(handover_test name)
 endfunction()
 
 add_subdirectory(core)
-add_subdirectory(plants)
 add_subdirectory(pha)
+add_subdirectory(stl)
+add_subdirectory(campaign)
+add_subdirectory(robot)
+add_subdirectory(plants)
+add_subdirectory(simulation)
 add_subdirectory(properties)
 add_subdirectory(tools)
+add_subdirectory(scripts)

@@ -13,7 +13,7 @@ add_executable(handover
   plot_script.cpp
   run_process.cpp
 )
-target_link_libraries(handover PRIVATE handover::properties handover::plants handover::pha
+target_link_libraries(handover PRIVATE handover::properties
   CLI11::CLI11)
 
 # Plots are drawn by tools/plot/*.py with Debian's python3-matplotlib, so prefer the system
@@ -30,6 +30,15 @@ if(matplotlib_missing)
   message(WARNING "${HANDOVER_PYTHON} cannot import matplotlib; 'handover plot' will fail until "
     "it can (Debian: apt-get install python3-matplotlib)")
 endif()
+if(HANDOVER_WITH_BULLET)
+  target_compile_definitions(handover PRIVATE HANDOVER_WITH_BULLET)
+endif()
 target_compile_definitions(handover PRIVATE
   HANDOVER_PYTHON="${HANDOVER_PYTHON}"
   HANDOVER_PLOT_DIR="${PROJECT_SOURCE_DIR}/tools/plot")
+
+# The real WAM2 through libbarrett (GPL-3.0: README.md); only with HANDOVER_WITH_LIBBARRETT.
+if(HANDOVER_WITH_LIBBARRETT)
+  add_executable(handover-wam wam/run_on_wam.cpp)
+  target_link_libraries(handover-wam PRIVATE handover::wam_driver handover::simulation CLI11::CLI11)
+endif()

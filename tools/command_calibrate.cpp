@@ -24,15 +24,22 @@ struct CalibrateOptions {
 void add_calibrate_command(CLI::App& app) {
   auto options = std::make_shared<CalibrateOptions>();
   CLI::App* command = app.add_subcommand(
-      "calibrate", "Fit WAM2's mass, stiffness, damping and bias force to a trace; write a model YAML");
-  command->add_option("trace", options->trace, "Trace CSV (evenly spaced; imported hardware or simulated)")
+      "calibrate",
+      "Fit WAM2's mass, stiffness, damping and bias force to a trace; write a model YAML");
+  command
+      ->add_option("trace", options->trace,
+                   "Trace CSV (evenly spaced; imported hardware or simulated)")
       ->required();
   command->add_option("-o,--output", options->output, "Calibrated model YAML to write")->required();
   command->add_option("--model", options->model, "Impedance PHA model to start from and to rewrite")
       ->capture_default_str();
-  command->add_option("--mass", options->mass_kg, "Object mass in kg held in the WAM2 segments (default: the model's)")
+  command
+      ->add_option("--mass", options->mass_kg,
+                   "Object mass in kg held in the WAM2 segments (default: the model's)")
       ->check(CLI::Range(0.0, 100.0));
-  command->add_option("--min-segment", options->calibration.minimum_segment_s, "Shortest mode segment used, s")
+  command
+      ->add_option("--min-segment", options->calibration.minimum_segment_s,
+                   "Shortest mode segment used, s")
       ->capture_default_str();
   command->callback([options] {
     const ConfigMap root = ConfigMap::load_file(options->model);
@@ -51,14 +58,17 @@ void add_calibrate_command(CLI::App& app) {
       const PhaModel model = PhaModel::load(options->model, options->mass_kg);
       const DiscreteModel discrete = discretise(model);
       auto estimator = make_estimator("kbest", discrete, EstimatorOptions{});
-      for (const EstimateRow& row : estimate_trace(*estimator, bind_trace(model, trace, options->trace)))
+      for (const EstimateRow& row :
+           estimate_trace(*estimator, bind_trace(model, trace, options->trace)))
         modes.push_back(parse_grasp_mode(model.modes[row.map_mode]));
       mode_source = "the k-best MAP mode";
     }
-    const CalibrationSummary summary = calibrate_impedance(trace, modes, initial, options->calibration);
+    const CalibrationSummary summary =
+        calibrate_impedance(trace, modes, initial, options->calibration);
     write_calibrated_model(options->model, summary.estimate, options->output);
-    std::cout << "Segments from " << mode_source << ", object mass " << options->calibration.object_mass_kg
-              << " kg. " << summary.BriefReport() << "\nModel written to " << options->output << ".\n";
+    std::cout << "Segments from " << mode_source << ", object mass "
+              << options->calibration.object_mass_kg << " kg. " << summary.BriefReport()
+              << "\nModel written to " << options->output << ".\n";
   });
 }
 

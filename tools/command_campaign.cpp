@@ -8,15 +8,15 @@
 #include <iostream>
 #include <map>
 
+#include "campaign/distributed_campaign.hpp"
+#include "campaign/statistics.hpp"
 #include "core/atomic_file.hpp"
 #include "core/shipped_config.hpp"
 #include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
-#include "properties/distributed_campaign.hpp"
 #include "properties/fig14.hpp"
-#include "properties/statistics.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
@@ -71,7 +71,7 @@ void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) 
     return root.has(key) ? path_beside(o.file, root.text(key)) : fallback;
   };
   const std::string plant_name = root.text_or("plant", "endpoint");
-  const std::string task = file_or("task", shipped_config("task.yaml"));
+  const std::string task = file_or("task", default_task_path(plant_name));
   const std::string model = file_or("model", shipped_config("pha_model.yaml"));
   std::optional<PlantChoice> plant;
   try {

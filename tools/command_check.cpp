@@ -28,8 +28,9 @@ constexpr int kPropertyFailedExitCode = 2;
 void add_check_command(CLI::App& app) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* command = app.add_subcommand(
-      "check", "Check a property suite on a run; exit 0 if all applicable properties hold, 2 if "
-               "one fails, 1 on errors");
+      "check",
+      "Check a property suite on a run; exit 0 if all applicable properties hold, 2 if "
+      "one fails, 1 on errors");
   command->add_option("suite", options->suite, "Property suite YAML (e.g. configs/suites/)")
       ->required();
   command->add_option("trace", options->trace, "Trace CSV (the simulate output or a recording)")
@@ -41,7 +42,8 @@ void add_check_command(CLI::App& app) {
     if (!options->json.empty()) check_writable(options->json);
     const PropertySuite suite = PropertySuite::load_file(options->suite);
     // An est.csv given on the command line replaces estimates the trace recorded online.
-    SignalTable table = make_run_signal_table(read_trace(options->trace), options->estimates.empty());
+    SignalTable table =
+        make_run_signal_table(read_trace(options->trace), options->estimates.empty());
     if (!options->estimates.empty()) add_estimate_signals(options->estimates, &table);
     const SuiteSummary summary = check_suite(suite, table);
     std::cout << summary.BriefReport();

@@ -34,34 +34,49 @@ nlohmann::json to_json(const std::array<SignalDifference, kComparedSignalCount>&
   nlohmann::json out;
   for (int i = 0; i < kComparedSignalCount; ++i) {
     const SignalDifference& d = signals[i];
-    out[compared_signals()[i]] = {{"rms", d.rms}, {"max_abs", d.max_abs}, {"samples", d.samples},
-                                  {"steady_samples", d.steady_samples},
-                                  {"steady_offset", d.steady_offset ? nlohmann::json(*d.steady_offset)
-                                                                    : nlohmann::json()}};
+    out[compared_signals()[i]] = {
+        {"rms", d.rms},
+        {"max_abs", d.max_abs},
+        {"samples", d.samples},
+        {"steady_samples", d.steady_samples},
+        {"steady_offset", d.steady_offset ? nlohmann::json(*d.steady_offset) : nlohmann::json()}};
   }
   return out;
 }
 
-nlohmann::json to_json(const TraceComparison& c, const InnovationConsistency& nis, const std::string& modes) {
+nlohmann::json to_json(const TraceComparison& c, const InnovationConsistency& nis,
+                       const std::string& modes) {
   nlohmann::json segments = nlohmann::json::array();
   for (const SegmentComparison& s : c.segments)
     segments.push_back({{"mode", s.mode ? std::string(to_string(*s.mode)) : "unknown"},
-                        {"start_s", s.start_s}, {"end_s", s.end_s}, {"signals", to_json(s.signals)}});
-  return {{"lag_s", c.lag_s}, {"lag_signal", c.lag_signal}, {"lag_correlation", c.lag_correlation},
-          {"compared_samples", c.compared_samples}, {"overall", to_json(c.overall)},
+                        {"start_s", s.start_s},
+                        {"end_s", s.end_s},
+                        {"signals", to_json(s.signals)}});
+  return {{"lag_s", c.lag_s},
+          {"lag_signal", c.lag_signal},
+          {"lag_correlation", c.lag_correlation},
+          {"compared_samples", c.compared_samples},
+          {"overall", to_json(c.overall)},
           {"segments", segments},
-          {"consistency", {{"modes", modes}, {"steps", nis.steps}, {"observation_size", nis.observation_size},
-                           {"mean_nis", nis.mean_nis}, {"lower_bound", nis.lower_bound},
-                           {"upper_bound", nis.upper_bound}, {"confidence", nis.confidence},
-                           {"consistent", nis.consistent}}}};
+          {"consistency",
+           {{"modes", modes},
+            {"steps", nis.steps},
+            {"observation_size", nis.observation_size},
+            {"mean_nis", nis.mean_nis},
+            {"lower_bound", nis.lower_bound},
+            {"upper_bound", nis.upper_bound},
+            {"confidence", nis.confidence},
+            {"consistent", nis.consistent}}}};
 }
 
 // A fresh directory under $TMPDIR for the plot's inputs, removed with everything in it.
 class ScratchDirectory {
  public:
   ScratchDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "handover-compare-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a directory in " + pattern);
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "handover-compare-XXXXXX").string();
+    if (!::mkdtemp(pattern.data()))
+      throw std::runtime_error("cannot create a directory in " + pattern);
     path_ = pattern;
   }
   ~ScratchDirectory() {
@@ -96,7 +111,9 @@ void plot_comparison(const Trace& first, const Trace& second, const TraceCompari
                    {"--first-name", options.first, "--second-name", options.second, "--lag",
                     number_text(comparison.lag_s), "--lag-signal", comparison.lag_signal,
                     "--correlation", number_text(comparison.lag_correlation)},
-                   options.plot, "", false});
+                   options.plot,
+                   "",
+                   false});
 }
 
 }  // namespace
@@ -104,26 +121,33 @@ void plot_comparison(const Trace& first, const Trace& second, const TraceCompari
 void add_compare_command(CLI::App& app) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand(
-      "compare", "Compare a second trace (hardware) with a first (simulation) and check the model on it");
+      "compare",
+      "Compare a second trace (hardware) with a first (simulation) and check the model on it");
   command->add_option("first", options->first, "Reference trace CSV (simulation)")->required();
-  command->add_option("second", options->second, "Trace CSV to compare (hardware, imported)")->required();
+  command->add_option("second", options->second, "Trace CSV to compare (hardware, imported)")
+      ->required();
   command->add_option("-o,--output", options->output, "Report JSON to write");
-  command->add_option("--plot", options->plot,
-                      "PNG to draw: both traces per axis, their difference, mode segments, the lag");
+  command->add_option(
+      "--plot", options->plot,
+      "PNG to draw: both traces per axis, their difference, mode segments, the lag");
   command->add_option("--model", options->model, "PHA model YAML for the consistency check")
       ->capture_default_str();
   command->add_option("--mass", options->mass_kg, "Object mass in kg (overrides the model's)")
       ->check(CLI::Range(0.0, 100.0));
-  command->add_option("--lag-signal", options->comparison.lag_signal,
-                      "Signal cross-correlated for the lag: pos_x ... xd2_z or speed")
+  command
+      ->add_option("--lag-signal", options->comparison.lag_signal,
+                   "Signal cross-correlated for the lag: pos_x ... xd2_z or speed")
       ->capture_default_str();
   command->add_option("--max-lag", options->comparison.max_lag_s, "Largest lag tried, s")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
-  command->add_option("--settle", options->comparison.settle_time_s,
-                      "Set points still this long (s) make a sample steady")
+  command
+      ->add_option("--settle", options->comparison.settle_time_s,
+                   "Set points still this long (s) make a sample steady")
       ->capture_default_str();
-  command->add_option("--confidence", options->consistency.confidence, "Two-sided NIS interval probability")
+  command
+      ->add_option("--confidence", options->consistency.confidence,
+                   "Two-sided NIS interval probability")
       ->check(CLI::Range(0.5, 0.9999))
       ->capture_default_str();
   command->callback([options] {
@@ -142,10 +166,12 @@ void add_compare_command(CLI::App& app) {
     if (!second.has_true_mode()) {  // no truth on hardware: the estimator's MAP mode stands in
       auto estimator = make_estimator("kbest", discrete, EstimatorOptions{});
       modes.clear();
-      for (const EstimateRow& row : estimate_trace(*estimator, inputs)) modes.push_back(row.map_mode);
+      for (const EstimateRow& row : estimate_trace(*estimator, inputs))
+        modes.push_back(row.map_mode);
       mode_source = "k-best MAP mode";
     }
-    const InnovationConsistency nis = innovation_consistency(discrete, inputs, modes, options->consistency);
+    const InnovationConsistency nis =
+        innovation_consistency(discrete, inputs, modes, options->consistency);
     std::cout << "One-step predictions on " << options->second << " in the " << mode_source << ": "
               << nis.BriefReport() << '\n';
     if (!options->output.empty()) {

@@ -38,8 +38,10 @@ void print_score(const EstimateScore& score, const PhaModel& model) {
   for (const TransitionDelay& d : score.delays) {
     std::cout << "True " << model.modes[d.from] << " → " << model.modes[d.to] << " at " << d.time_s
               << " s: ";
-    if (d.delay_s) std::cout << "detected after " << *d.delay_s << " s\n";
-    else std::cout << "not detected\n";
+    if (d.delay_s)
+      std::cout << "detected after " << *d.delay_s << " s\n";
+    else
+      std::cout << "not detected\n";
   }
 }
 
@@ -64,17 +66,20 @@ void add_estimate_command(CLI::App& app) {
       ->required();
   command->add_option("-o,--output", options->output, "Estimates CSV to write")->required();
   command->add_option("--model", options->model, "PHA model YAML")->capture_default_str();
-  command->add_option("--mass", options->mass_kg,
-                      "Object mass in kg known to the estimator (overrides the model's)")
+  command
+      ->add_option("--mass", options->mass_kg,
+                   "Object mass in kg known to the estimator (overrides the model's)")
       ->check(CLI::Range(0.0, 100.0));
   command->add_option("--k", options->estimator_options.k, "Mode trajectories kept by k-best")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  command->add_option("--estimator", options->estimator,
-                      "Estimator: kbest, kbest-merge, imm, gpb2, exact")
+  command
+      ->add_option("--estimator", options->estimator,
+                   "Estimator: kbest, kbest-merge, imm, gpb2, exact")
       ->capture_default_str();
-  command->add_option("--merge-history", options->estimator_options.merge_history_steps,
-                      "kbest-merge: earlier modes two trajectories must share to be merged")
+  command
+      ->add_option("--merge-history", options->estimator_options.merge_history_steps,
+                   "kbest-merge: earlier modes two trajectories must share to be merged")
       ->check(CLI::Range(0, 39))
       ->capture_default_str();
   command->add_option("--summary", options->summary, "Also write the score as JSON here");
@@ -90,8 +95,8 @@ void add_estimate_command(CLI::App& app) {
     write_estimates(model, rows, options->output);
     std::cout << "Estimated " << rows.size() << " steps with " << estimator->name()
               << (options->estimator.starts_with("kbest")
-                    ? " (k = " + std::to_string(options->estimator_options.k) + ")"
-                    : "")
+                      ? " (k = " + std::to_string(options->estimator_options.k) + ")"
+                      : "")
               << "; estimates written to " << options->output << ".\n";
     print_recoveries(rows);
     if (!trace.has_true_mode()) {

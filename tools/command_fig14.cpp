@@ -38,8 +38,8 @@ void run_comparison(const Plant& plant, double period, const TaskConfig& tasks,
             << " trials per cell (the same trials for each), "
             << (options.threads == 1 ? "one thread" : "threads: " + std::to_string(options.threads))
             << ":\n"
-            << comparison_table(variants, summaries) << "\nWall time " << summaries.front().wall_time_s
-            << " s; written to " << output << ".\n";
+            << comparison_table(variants, summaries) << "\nWall time "
+            << summaries.front().wall_time_s << " s; written to " << output << ".\n";
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ void add_fig14_command(CLI::App& app) {
   auto output = std::make_shared<std::string>();
   auto plant_name = std::make_shared<std::string>("endpoint");
   auto plant_config = std::make_shared<std::string>();
-  auto task_path = std::make_shared<std::string>(shipped_config("task.yaml"));
+  auto task_path = std::make_shared<std::string>();  // the plant's own when empty
   auto model_path = std::make_shared<std::string>(shipped_config("pha_model.yaml"));
   CLI::App* command = app.add_subcommand(
       "fig14", "Reproduce Fig. 14: MAP error percentage per scenario and object mass");
@@ -61,12 +61,15 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("--masses", options->masses_kg, "Object masses in kg")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  command->add_option("--estimator", options->estimator,
-                      "Estimator: kbest, kbest-merge, imm, gpb2, exact; all: an accuracy-versus-cost table "
-                      "of kbest (k = 1, 5, 20, 100), kbest-merge, imm and gpb2 on the same trials")
+  command
+      ->add_option(
+          "--estimator", options->estimator,
+          "Estimator: kbest, kbest-merge, imm, gpb2, exact; all: an accuracy-versus-cost table "
+          "of kbest (k = 1, 5, 20, 100), kbest-merge, imm and gpb2 on the same trials")
       ->capture_default_str();
-  command->add_option("--merge-history", options->estimator_options.merge_history_steps,
-                      "kbest-merge: earlier modes two trajectories must share to be merged")
+  command
+      ->add_option("--merge-history", options->estimator_options.merge_history_steps,
+                   "kbest-merge: earlier modes two trajectories must share to be merged")
       ->check(CLI::Range(0, 39))
       ->capture_default_str();
   command->add_option("--k", options->estimator_options.k, "Mode trajectories kept by k-best")
@@ -75,15 +78,17 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("--threads", options->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  command->add_option("--plant", *plant_name, "Plant: endpoint, or arm (two WAM4 arms: use --task configs/task_arm.yaml)")->capture_default_str();
+  command->add_option("--plant", *plant_name, "Plant: endpoint, arm or bullet")
+      ->capture_default_str();
   command->add_option("--config", *plant_config, "Plant config YAML");
-  command->add_option("--task", *task_path, "Task and scenarios YAML")->capture_default_str();
+  command->add_option("--task", *task_path, "Task and scenarios YAML (default: the plant's own)");
   command->add_option("--model", *model_path, "PHA model YAML")->capture_default_str();
   command->add_option("-o,--output", *output, "JSON file for the table and per-trial values")
       ->required();
   command->callback([=] {
     check_writable(*output);
-    const TaskConfig tasks = TaskConfig::load(*task_path);
+    const TaskConfig tasks =
+        TaskConfig::load(task_path->empty() ? default_task_path(*plant_name) : *task_path);
     const PlantChoice choice = make_plant(*plant_name, *plant_config);
     if (options->estimator == "all") {
       run_comparison(*choice.plant, choice.sample_period_s, tasks, *model_path, *options, *output,
@@ -98,9 +103,10 @@ void add_fig14_command(CLI::App& app) {
     file.stream() << json.dump(2) << '\n';
     file.commit();
     std::cout << "Fig. 14 on the " << *plant_name << " plant, " << options->trials
-              << " trials per cell, " << options->estimator << " (k = " << options->estimator_options.k
-              << "): mean % of steps with MAP mode != true mode ["
-              << options->confidence * 100 << " % interval]\n"
+              << " trials per cell, " << options->estimator
+              << " (k = " << options->estimator_options.k
+              << "): mean % of steps with MAP mode != true mode [" << options->confidence * 100
+              << " % interval]\n"
               << summary.table() << "Wall time " << summary.wall_time_s << " s; written to "
               << *output << ".\n";
   });

@@ -22,12 +22,17 @@ struct ImportOptions {
 void add_import_command(CLI::App& app) {
   auto options = std::make_shared<ImportOptions>();
   CLI::App* command = app.add_subcommand(
-      "import", "Convert a recording (e.g. libbarrett's exportCSV) into a trace through a column mapping");
-  command->add_option("source", options->source, "Recorded CSV (with or without a header)")->required();
-  command->add_option("--mapping", options->mapping, "Column-mapping YAML (configs/import/)")->required();
-  command->add_option("--task", options->task,
-                      "Task file the run executed: set points and hand commands the recording lacks");
-  command->add_option("--scenario", options->scenario, "Scenario of the task file")->capture_default_str();
+      "import",
+      "Convert a recording (e.g. libbarrett's exportCSV) into a trace through a column mapping");
+  command->add_option("source", options->source, "Recorded CSV (with or without a header)")
+      ->required();
+  command->add_option("--mapping", options->mapping, "Column-mapping YAML (configs/import/)")
+      ->required();
+  command->add_option(
+      "--task", options->task,
+      "Task file the run executed: set points and hand commands the recording lacks");
+  command->add_option("--scenario", options->scenario, "Scenario of the task file")
+      ->capture_default_str();
   command->add_option("-o,--output", options->output, "Trace CSV to write")->required();
   command->callback([options] {
     const ImportMapping mapping = ImportMapping::load(options->mapping);
@@ -37,7 +42,8 @@ void add_import_command(CLI::App& app) {
     write_trace(trace, options->output);
     std::cout << "Imported " << trace.samples.size() << " samples over "
               << trace.samples.back().time_s - trace.samples.front().time_s << " s from "
-              << options->source << (mapping.joint_angles ? " (endpoint by forward kinematics)" : "")
+              << options->source
+              << (mapping.joint_angles ? " (endpoint by forward kinematics)" : "")
               << (task ? "; set points and commands from " + options->task + " (" +
                              options->scenario + ")"
                        : std::string())

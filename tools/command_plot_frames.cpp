@@ -26,8 +26,8 @@ void plot_frames(const PlotFramesOptions& options) {
       times << (i ? "," : "") << options.times_s[i];
     script_options = {"--times", times.str()};
   }
-  const PlotScriptRun run = {"plot_frames.py", {options.input}, script_options, options.output,
-                             options.title, options.svg};
+  const PlotScriptRun run = {"plot_frames.py", {options.input}, script_options,
+                             options.output,   options.title,   options.svg};
   run_plot_script(run);
 }
 

@@ -7,9 +7,11 @@
 #include "core/atomic_file.hpp"
 #include "core/shipped_config.hpp"
 #include "core/task.hpp"
+#ifdef HANDOVER_WITH_BULLET
 #include "plants/bullet/bullet_frames.hpp"
+#endif
 #include "plants/plant_factory.hpp"
-#include "properties/online_trial.hpp"
+#include "simulation/online_trial.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
@@ -22,7 +24,7 @@ struct SimulateOptions {
   uint64_t trial = 0;
   std::string plant = "endpoint";
   std::string config;
-  std::string task = shipped_config("task.yaml");
+  std::string task;  // the plant's own shipped task when empty
   std::string model = shipped_config("pha_model.yaml");
   std::string policy;
   int k = 20;
@@ -51,27 +53,29 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
     if (s.mode && (k == 0 || trace.samples[k - 1].mode != s.mode)) {
       std::ostringstream change;
       change.precision(4);
-      change << (k == 0 ? "" : " → ") << to_string(*s.mode) << (k == 0 ? "" : " at ") ;
+      change << (k == 0 ? "" : " → ") << to_string(*s.mode) << (k == 0 ? "" : " at ");
       if (k > 0) change << s.time_s << " s";
       modes += change.str();
     }
   }
   if (modes.empty()) modes = "unknown (the plant records none)";
   text << "Simulated scenario '" << o.scenario << "' on the " << plant << " plant with a "
-       << o.mass_kg << " kg object (seed " << o.seed << ", trial " << o.trial << "): "
-       << trace.samples.size() << " samples over " << trace.samples.back().time_s
+       << o.mass_kg << " kg object (seed " << o.seed << ", trial " << o.trial
+       << "): " << trace.samples.size() << " samples over " << trace.samples.back().time_s
        << " s. True grasp mode: " << modes << ". WAM2's largest distance from its set point was "
-       << worst_error * 100.0 << " cm (at " << worst_time
-       << " s). The " << to_string(task.executive.policy) << " task executive "
-       << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s) : std::string("never decided"))
-       << "; task outcome: " << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ".";
+       << worst_error * 100.0 << " cm (at " << worst_time << " s). The "
+       << to_string(task.executive.policy) << " task executive "
+       << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s)
+                              : std::string("never decided"))
+       << "; task outcome: "
+       << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ".";
   if (!trial.renamed_plant_columns.empty())
     text << " The replayed trace's own estimate (" << trial.renamed_plant_columns.size()
          << " columns) is kept as recorded_<name>"
          << (trial.dropped_plant_columns.empty()
                  ? std::string()
-                 : "; its older recorded_* columns (" + std::to_string(trial.dropped_plant_columns.size()) +
-                       ") are dropped")
+                 : "; its older recorded_* columns (" +
+                       std::to_string(trial.dropped_plant_columns.size()) + ") are dropped")
          << ".";
   text << " Trace (with the online estimate) written to " << o.output << ".";
   if (!o.frames.empty()) text << " Frames written to " << o.frames << ".";
@@ -84,30 +88,36 @@ void add_simulate_command(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* command = app.add_subcommand(
       "simulate", "Run the hand-over task once on a plant and write its trace (CSV)");
-  command->add_option("--scenario", options->scenario,
-                      "Scenario from the task file: transfer, missed, stuck, slipped")
+  command
+      ->add_option("--scenario", options->scenario,
+                   "Scenario from the task file: transfer, missed, stuck, slipped")
       ->capture_default_str();
   command->add_option("--mass", options->mass_kg, "Object mass in kg")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the run's random streams")->capture_default_str();
-  command->add_option("--trial", options->trial, "Trial index: the streams derive from (seed, trial)")
+  command->add_option("--seed", options->seed, "Seed of the run's random streams")
       ->capture_default_str();
-  command->add_option("--plant", options->plant,
-                      "Plant: endpoint; arm (two WAM4 arms: use --task configs/task_arm.yaml); "
-                      "bullet (contact plant: use --task configs/task_bullet.yaml); "
-                      "replay (--config: the trace to replay)")
+  command
+      ->add_option("--trial", options->trial, "Trial index: the streams derive from (seed, trial)")
+      ->capture_default_str();
+  command
+      ->add_option("--plant", options->plant,
+                   "Plant: endpoint; arm (two WAM4 arms); bullet (contact plant); "
+                   "replay (--config: the trace to replay)")
       ->capture_default_str();
   command->add_option("--config", options->config,
                       "Plant config YAML (default: the shipped configs/plant_<plant>.yaml)");
-  command->add_option("--task", options->task, "Task and scenarios YAML")->capture_default_str();
+  command->add_option("--task", options->task,
+                      "Task and scenarios YAML (default: the plant's own, configs/task.yaml, "
+                      "task_arm.yaml or task_bullet.yaml)");
   command->add_option("--model", options->model, "PHA model YAML of the estimator in the loop")
       ->capture_default_str();
   command->add_option("--k", options->k, "Mode trajectories kept by the k-best estimator")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  command->add_option("--policy", options->policy,
-                      "Task executive: scripted or estimate-driven (default: the task file's)")
+  command
+      ->add_option("--policy", options->policy,
+                   "Task executive: scripted or estimate-driven (default: the task file's)")
       ->check(CLI::IsMember({"scripted", "estimate-driven"}));
   command->add_option("-o,--output", options->output, "Trace CSV to write")->required();
   command->add_option("--frames", options->frames,
@@ -121,6 +131,7 @@ void add_simulate_command(CLI::App& app) {
                                  options->plant + " plant");
       check_writable(options->frames);
     }
+    if (options->task.empty()) options->task = default_task_path(options->plant);
     Task task = TaskConfig::load(options->task).task(options->scenario);
     if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);
@@ -128,17 +139,21 @@ void add_simulate_command(CLI::App& app) {
     const DiscreteModel model = discretise(PhaModel::load(options->model, options->mass_kg));
     OnlineTrialOptions trial_options;
     trial_options.estimator_options.k = options->k;
+#ifdef HANDOVER_WITH_BULLET
     std::vector<BulletView> views;
     const auto* bullet = dynamic_cast<const BulletPlant*>(choice.plant.get());
     if (!options->frames.empty())
       trial_options.on_sample = [&](const PlantState& state) {
         views.push_back(bullet->view(state));
       };
+#endif
     const OnlineTrial trial =
         run_online_trial(*choice.plant, choice.sample_period_s, task, model,
                          {options->mass_kg, options->seed, options->trial}, trial_options);
     write_trace(trial.trace, options->output);
+#ifdef HANDOVER_WITH_BULLET
     if (!options->frames.empty()) write_bullet_frames(views, trial.trace, options->frames);
+#endif
     std::cout << summary_of(trial, *options, choice.plant->name(), task) << '\n';
   });
 }

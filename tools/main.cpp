@@ -7,8 +7,9 @@
 #include "tools/commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"handover: test grasp-state estimators and controllers of a two-arm hand-over "
-               "against physics"};
+  CLI::App app{
+      "handover: test grasp-state estimators and controllers of a two-arm hand-over "
+      "against physics"};
   app.require_subcommand(1);
   handover::cli::add_simulate_command(app);
   handover::cli::add_estimate_command(app);

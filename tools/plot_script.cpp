@@ -7,6 +7,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "core/shipped_config.hpp"
 #include "tools/run_process.hpp"
 
 namespace handover::cli {
@@ -43,7 +44,7 @@ void run_plot_script(const PlotScriptRun& run) {
                              "'; plotting needs python3 with matplotlib (Debian: apt-get install "
                              "python3-matplotlib) or HANDOVER_PYTHON set to such an interpreter");
   const fs::path script =
-      fs::path(configured_path("HANDOVER_PLOT_DIR", HANDOVER_PLOT_DIR)) / run.script;
+      fs::path(shipped_data_dir("plot", "HANDOVER_PLOT_DIR", HANDOVER_PLOT_DIR)) / run.script;
   if (!fs::is_regular_file(script))
     throw std::runtime_error("plot script '" + script.string() + "' not found");
 

@@ -23,8 +23,9 @@ void check_plot_output(const std::string& output);
 void require_input_file(const std::string& path);
 
 // Runs the script with $HANDOVER_PYTHON (default: the configured python3) from
-// $HANDOVER_PLOT_DIR (default: the source tree's tools/plot). Throws std::runtime_error with the
-// script's message when it fails; prints "Plot written to ..." when it succeeds.
+// $HANDOVER_PLOT_DIR (default: share/handover/plot when installed, else the source tree's
+// tools/plot). Throws std::runtime_error with the script's message when it fails; prints
+// "Plot written to ..." when it succeeds.
 void run_plot_script(const PlotScriptRun& run);
 
 }  // namespace handover::cli

@@ -56,8 +56,10 @@ ProcessResult run_process(const std::vector<std::string>& argv) {
   char buffer[4096];
   for (;;) {
     const ssize_t count = ::read(read_end.fd, buffer, sizeof buffer);
-    if (count > 0) result.error_output.append(buffer, static_cast<size_t>(count));
-    else if (count == 0 || errno != EINTR) break;
+    if (count > 0)
+      result.error_output.append(buffer, static_cast<size_t>(count));
+    else if (count == 0 || errno != EINTR)
+      break;
   }
   int status = 0;
   while (::waitpid(child, &status, 0) < 0) {

@@ -7,10 +7,10 @@
 #include <array>
 #include <limits>
 
-#include "plants/arm/arm_model.hpp"
 #include "plants/arm/grasp_attachments.hpp"
 #include "plants/arm/two_arm_plant_config.hpp"
 #include "plants/cvode_integrator.hpp"
+#include "robot/arm_model.hpp"
 
 namespace handover {
 

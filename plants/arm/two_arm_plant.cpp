@@ -5,10 +5,9 @@
 
 #include "core/random.hpp"
 #include "plants/arm/encoder_observation.hpp"
-#include "plants/arm/reachability.hpp"
 #include "plants/arm/two_arm_dynamics.hpp"
-#include "plants/wam_driver/wam_recording.hpp"
 #include "plants/true_state.hpp"
+#include "robot/reachability.hpp"
 
 namespace handover {
 namespace {
@@ -29,15 +28,14 @@ struct TwoArmState final : PlantState {
   TwoArmState(const TwoArmPlantConfig& config, const TrialConditions& conditions)
       : dynamics({ArmModel(config.wam1), ArmModel(config.wam2)}, config, conditions.object_mass_kg),
         integrator(dynamics, kSize, config.integrator),
-        controller_models{
-            ArmModel(with_scaled_masses(config.wam1, config.controller.model_mass_scale)),
-            ArmModel(with_scaled_masses(config.wam2, config.controller.model_mass_scale))},
+        controllers{ArmController(config.wam1, config.controller),
+                    ArmController(config.wam2, config.controller)},
         noise(conditions.seed, conditions.trial, RandomPurpose::sensor_noise),
         timing(conditions.seed, conditions.trial, RandomPurpose::command_timing) {}
 
   TwoArmDynamics dynamics;  // declared before the integrator, which keeps a reference to it
   CvodeIntegrator integrator;
-  std::array<ArmModel, 2> controller_models;  // what each controller believes
+  std::array<ArmController, 2> controllers;
   RandomStream noise;
   RandomStream timing;
   std::array<JointVector, 2> encoder_offset_rad = {JointVector::Zero(), JointVector::Zero()};
@@ -58,11 +56,10 @@ JointVector measured_rates(const TwoArmState& s, int arm) {
   return s.integrator.state().segment<kArmJointCount>(kArmOffset[arm] + kArmJointCount);
 }
 
-void control_tick(TwoArmState& s, const TwoArmPlantConfig& config, const Task& task, double t) {
+void control_tick(TwoArmState& s, const Task& task, double t) {
   for (int arm = 0; arm < 2; ++arm)
-    s.dynamics.torques_N_m[arm] =
-        control_tick(s.controller_models[arm], set_points(task, arm), config.controller.gains,
-                     measured_angles(s, arm), measured_rates(s, arm), t);
+    s.dynamics.torques_N_m[arm] = s.controllers[arm].tick(
+        set_points(task, arm), measured_angles(s, arm), measured_rates(s, arm), t);
 }
 
 Eigen::Vector3d initial_object_position(const Task& task, const TwoArmDynamics& dynamics,
@@ -83,7 +80,8 @@ TwoArmPlant::TwoArmPlant(TwoArmPlantConfig config) : config_(std::move(config)) 
 
 std::vector<std::string> TwoArmPlant::extra_columns() const {
   std::vector<std::string> columns = wam2_reading_columns();
-  columns.insert(columns.end(), {"tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"});
+  columns.insert(columns.end(),
+                 {"tau1_1", "tau1_2", "tau1_3", "tau1_4", "internal_force_N", "object_z_m"});
   columns.insert(columns.end(), true_state_columns().begin(), true_state_columns().end());
   return columns;
 }
@@ -92,6 +90,9 @@ std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
                                                   const TrialConditions& conditions) const {
   auto state = std::make_unique<TwoArmState>(config_, conditions);
   TwoArmState& s = *state;
+  require_reachable_task(s.dynamics.arm(0), s.dynamics.arm(1), task, conditions.object_mass_kg,
+                         "arm plant",
+                         "give it a task laid out for its arms (configs/task_arm.yaml)");
   RandomStream parameters(conditions.seed, conditions.trial, RandomPurpose::plant_parameters);
   for (JointVector& offset : s.encoder_offset_rad)
     for (int j = 0; j < kArmJointCount; ++j)
@@ -109,7 +110,7 @@ std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
   }
   initial.segment<3>(kObjectPosition) = initial_object_position(task, s.dynamics, initial);
   s.integrator.reset(0.0, initial);
-  control_tick(s, config_, task, 0.0);
+  control_tick(s, task, 0.0);
   s.next_tick = 1;
   return state;
 }
@@ -151,7 +152,7 @@ void TwoArmPlant::do_advance(PlantState& plant_state, const Task& task, double t
       restart = hands != before;
     }
     if (s.next_tick * period <= now + kSimultaneous_s) {
-      control_tick(s, config_, task, now);
+      control_tick(s, task, now);
       ++s.next_tick;
       restart = restart || config_.reset_at_control_ticks;
       // Lift-off is checked once a tick: the net force on the object is then still near zero.
@@ -201,10 +202,12 @@ PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) co
   const TwoArmSnapshot truth = snapshot(s);
   // WAM2's endpoint as its encoders see it, through the forward kinematics: the real driver's
   // sample of the same reading, plus the sensor noise.
-  PlantSample out = wam2_sample(s.dynamics.arm(1), task,
-                                {s.time_s, measured_angles(s, 1), measured_rates(s, 1), truth.torques_N_m[1]});
+  PlantSample out =
+      wam2_sample(s.dynamics.arm(1), task,
+                  {s.time_s, measured_angles(s, 1), measured_rates(s, 1), truth.torques_N_m[1]});
   TraceSample& sample = out.sample;
-  for (int i = 0; i < 3; ++i) sample.position_m[i] += s.noise.normal(0.0, config_.noise.position_sigma_m);
+  for (int i = 0; i < 3; ++i)
+    sample.position_m[i] += s.noise.normal(0.0, config_.noise.position_sigma_m);
   for (int i = 0; i < 3; ++i)
     sample.velocity_m_per_s[i] += s.noise.normal(0.0, config_.noise.velocity_sigma_m_per_s);
   sample.mode = s.mode;
@@ -212,7 +215,8 @@ PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) co
   out.extras.push_back(truth.internal_force_N);
   out.extras.push_back(truth.object_position_m.z());
   append_true_state(truth.tool_position_m[1],
-                    s.dynamics.arm(1).position_jacobian(truth.joint_angles_rad[1]) * truth.joint_rates_rad_per_s[1],
+                    s.dynamics.arm(1).position_jacobian(truth.joint_angles_rad[1]) *
+                        truth.joint_rates_rad_per_s[1],
                     out.extras);
   return out;
 }

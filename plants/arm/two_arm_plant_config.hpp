@@ -5,10 +5,10 @@
 // encoders' noise and the integrator.
 #include <string>
 
-#include "plants/arm/impedance_controller.hpp"
-#include "plants/arm/wam4_model.hpp"
 #include "plants/cvode_integrator.hpp"
-#include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/encoder_noise.hpp"
+#include "robot/impedance_controller.hpp"
+#include "robot/wam4_model.hpp"
 
 namespace handover {
 
@@ -25,7 +25,7 @@ Wam4Parameters read_arm_entry(const ConfigMap& arm);
 struct GraspCompliance {
   double stiffness_N_per_m = 5000.0;
   double damping_N_s_per_m = 100.0;
-  // A hand takes this long to close (MODEL.md: about 0.5 s): its spring and damper build up
+  // A hand takes this long to close (docs/model.md: about 0.5 s): its spring and damper build up
   // smoothly from the outcome instant, instead of snapping the object into the palm.
   double closing_time_s = 0.5;
 };

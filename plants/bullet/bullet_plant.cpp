@@ -7,21 +7,18 @@
 
 #include "core/random.hpp"
 #include "plants/arm/encoder_observation.hpp"
-#include "plants/arm/impedance_controller.hpp"
-#include "plants/arm/reachability.hpp"
 #include "plants/bullet/contact_mode.hpp"
 #include "plants/bullet/transfer_outcome.hpp"
 #include "plants/true_state.hpp"
+#include "robot/impedance_controller.hpp"
+#include "robot/reachability.hpp"
 
 namespace handover {
 namespace {
 
 constexpr double kSimultaneous_s = 1e-9;
 
-CompoundSetPoint compound_set_point(const Task& task, int arm, double time_s) {
-  const SetPoint s = (arm == 0 ? task.wam1 : task.wam2).sample(time_s);
-  return {s.position_m, s.q3_rad, s.velocity_m_per_s, s.q3_rate_rad_per_s};
-}
+const Trajectory& set_points(const Task& task, int arm) { return arm == 0 ? task.wam1 : task.wam2; }
 
 // A hand's pads: shut or open since when (the target travels at open_gap / 2 per closing time).
 struct PadDrive {
@@ -40,17 +37,15 @@ struct BulletState final : PlantState {
   BulletState(const BulletPlantConfig& config, const TrialConditions& conditions)
       : scene(config.physics),
         models{ArmModel(config.arms.wam1), ArmModel(config.arms.wam2)},
-        controller_models{
-            ArmModel(with_scaled_masses(config.arms.wam1, config.arms.controller.model_mass_scale)),
-            ArmModel(
-                with_scaled_masses(config.arms.wam2, config.arms.controller.model_mass_scale))},
+        controllers{ArmController(config.arms.wam1, config.arms.controller),
+                    ArmController(config.arms.wam2, config.arms.controller)},
         noise(conditions.seed, conditions.trial, RandomPurpose::sensor_noise),
         reader(config.contact_mode, GraspMode::empty),
         timing(conditions.seed, conditions.trial, RandomPurpose::command_timing) {}
 
   BulletScene scene;
-  std::array<ArmModel, 2> models;             // the plant's own (forward kinematics)
-  std::array<ArmModel, 2> controller_models;  // what each controller believes
+  std::array<ArmModel, 2> models;  // the plant's own (forward kinematics)
+  std::array<ArmController, 2> controllers;
   RandomStream noise;
   ContactModeReader reader;
   BulletTrialPhysics physics;
@@ -74,7 +69,7 @@ Eigen::Isometry3d pick_up_pose(const Task& task, const ArmModel& wam1) {
     if (window.command == HandCommand::WAM1_CLOSE && !close) close = &window;
   if (!close)
     throw std::invalid_argument("bullet plant: the task has no WAM1-CLOSE to pick up the object");
-  const CompoundSetPoint at = compound_set_point(task, 0, close->start_s);
+  const CompoundSetPoint at = compound_set_point(task.wam1, close->start_s);
   const JointVector q =
       initial_joint_angles(wam1, at.position_m, at.q3_rad, ReachabilityOptions{}.seed_rad);
   const Eigen::Vector3d pad_axis = wam1.tool_orientation(q) * Eigen::Vector3d::UnitY();
@@ -175,9 +170,11 @@ std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
         "initial_mode must be empty");
   auto state = std::make_unique<BulletState>(config_, conditions);
   BulletState& s = *state;
+  require_reachable_task(s.models[0], s.models[1], task, conditions.object_mass_kg, "bullet plant",
+                         "give it a task laid out for its arms (configs/task_bullet.yaml)");
   s.physics = trial_physics(task, conditions);
   for (int arm = 0; arm < 2; ++arm) {
-    const CompoundSetPoint start = compound_set_point(task, arm, 0.0);
+    const CompoundSetPoint start = compound_set_point(set_points(task, arm), 0.0);
     const JointVector q = initial_joint_angles(s.models[arm], start.position_m, start.q3_rad,
                                                ReachabilityOptions{}.seed_rad);
     HandSettings hand = config_.hand.pads;
@@ -196,9 +193,8 @@ std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
                       config_.support_friction);  // the floor
   for (int arm = 0; arm < 2; ++arm)
     s.scene.set_joint_torques(
-        arm, impedance_torques(s.controller_models[arm], measured_angles(s, arm),
-                               s.scene.joint_rates_rad_per_s(arm),
-                               compound_set_point(task, arm, 0.0), config_.arms.controller.gains));
+        arm, s.controllers[arm].tick(set_points(task, arm), measured_angles(s, arm),
+                                     s.scene.joint_rates_rad_per_s(arm), 0.0));
   return state;
 }
 
@@ -212,10 +208,8 @@ void BulletPlant::do_advance(PlantState& plant_state, const Task& task, double t
     drive_pads(s, config_.hand, now);
     for (int arm = 0; arm < 2; ++arm)
       s.scene.set_joint_torques(
-          arm,
-          impedance_torques(s.controller_models[arm], measured_angles(s, arm),
-                            s.scene.joint_rates_rad_per_s(arm), compound_set_point(task, arm, now),
-                            config_.arms.controller.gains));
+          arm, s.controllers[arm].tick(set_points(task, arm), measured_angles(s, arm),
+                                       s.scene.joint_rates_rad_per_s(arm), now));
     for (int k = 0; k < steps_per_tick; ++k) s.scene.step();
     ++s.ticks;
     s.reader.update(s.ticks * period, s.scene.normal_force_on_object_N(0),

@@ -25,10 +25,10 @@ constexpr int kSupportGroup = 1 << 8;
 constexpr int kNotAPad = -1;
 
 struct Hand {
-  btMultiBody* body = nullptr;  // owned by World::bodies
-  int arm_joints = 0;           // 4 on an arm, 0 for a fixed hand
-  int hand_link = -1;           // the link the pads ride on (-1: the base)
-  BodyFrame hand_frame;         // its body frame in the tool-plate frame
+  btMultiBody* body = nullptr;                        // owned by World::bodies
+  int arm_joints = 0;                                 // 4 on an arm, 0 for a fixed hand
+  int hand_link = -1;                                 // the link the pads ride on (-1: the base)
+  BodyFrame hand_frame;                               // its body frame in the tool-plate frame
   std::array<BodyFrame, kArmJointCount> link_frames;  // each arm link's, in its DH frame
   std::array<int, 2> pad_links = {0, 0};
   std::array<btMultiBodyJointMotor*, 2> pad_motors = {nullptr, nullptr};

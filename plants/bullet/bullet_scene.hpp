@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "plants/arm/wam4_model.hpp"
+#include "robot/wam4_model.hpp"
 
 namespace handover {
 

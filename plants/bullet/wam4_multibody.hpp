@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "plants/arm/wam4_model.hpp"
+#include "robot/wam4_model.hpp"
 
 namespace handover::bullet_detail {
 

@@ -24,8 +24,8 @@ class EndpointOde final : public OdeSystem {
     const double mass = total_mass();
     for (int i = 0; i < 3; ++i) {
       const double x = y[i], v = y[3 + i];
-      double force = p.wam2_stiffness_N_per_m[i] * (xd2[i] - x) -
-                     p.wam2_damping_N_s_per_m[i] * v + bias_N_[i] - friction(v);
+      double force = p.wam2_stiffness_N_per_m[i] * (xd2[i] - x) - p.wam2_damping_N_s_per_m[i] * v +
+                     bias_N_[i] - friction(v);
       if (mode == GraspMode::both)
         force += p.wam1_stiffness_N_per_m[i] * (xd1[i] - x) - p.wam1_damping_N_s_per_m[i] * v;
       if (i == 2 && holds_object(mode)) force -= object_mass_kg_ * p.gravity_m_per_s2;

@@ -1,10 +1,11 @@
 #pragma once
-// WAM2's endpoint under eqs. 4-6 of the paper (with x_d1 in eq. 6, MODEL.md erratum),
+// WAM2's endpoint under eqs. 4-6 of the paper (with x_d1 in eq. 6, docs/model.md erratum),
 // integrated with CVODE, carrying the unmodelled effects the estimator's model does not know.
 #include <string>
 
 #include "core/impedance_parameters.hpp"
 #include "plants/cvode_integrator.hpp"
+#include "plants/encoder_noise.hpp"
 #include "plants/plant.hpp"
 
 namespace handover {
@@ -14,11 +15,6 @@ struct UnmodelledEffects {
   double coulomb_friction_N = 1.0;                 // per axis, F = −F_c tanh(v / v_s)
   double coulomb_smoothing_velocity_m_per_s = 0.005;
   double encoder_offset_sigma_m = 0.003;  // per axis, drawn once per trial
-};
-
-struct EncoderNoise {
-  double position_sigma_m = 0.001;
-  double velocity_sigma_m_per_s = 0.01;
 };
 
 struct EndpointPlantConfig {

@@ -6,7 +6,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/trace_resampling.hpp"
-#include "plants/arm/arm_model.hpp"
+#include "robot/arm_model.hpp"
 
 namespace handover {
 namespace {
@@ -42,7 +42,8 @@ const SourceColumn* find_column(const ImportMapping& mapping, const std::string&
 }
 
 // A vector (pos, vel, xd1, xd2) is mapped whole or not at all.
-bool vector_mapped(const ImportMapping& mapping, const ConfigMap& columns, const std::string& prefix) {
+bool vector_mapped(const ImportMapping& mapping, const ConfigMap& columns,
+                   const std::string& prefix) {
   int mapped = 0;
   for (const char* axis : kAxes) mapped += find_column(mapping, prefix + "_" + axis) != nullptr;
   if (mapped != 0 && mapped != 3)
@@ -52,13 +53,14 @@ bool vector_mapped(const ImportMapping& mapping, const ConfigMap& columns, const
 }
 
 bool is_index(const std::string& reference) {
-  return !reference.empty() &&
-         std::all_of(reference.begin(), reference.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return !reference.empty() && std::all_of(reference.begin(), reference.end(),
+                                           [](char c) { return c >= '0' && c <= '9'; });
 }
 
 // The source column a mapping entry names, checked against the source's width and header.
 int resolve(const ImportMapping& mapping, const CsvTable& table, const SourceColumn& column) {
-  const size_t width = table.header.empty() ? table.rows.front().fields.size() : table.header.size();
+  const size_t width =
+      table.header.empty() ? table.rows.front().fields.size() : table.header.size();
   if (is_index(column.reference)) {
     const long index = std::stol(column.reference);
     if (index < 1 || index > static_cast<long>(width))
@@ -69,8 +71,9 @@ int resolve(const ImportMapping& mapping, const CsvTable& table, const SourceCol
   }
   if (!mapping.header)
     throw InputError(mapping.file, column.line, column.field,
-                     "'" + column.reference + "' is a name, but the source has no header "
-                     "(source.header: false); give a 1-based column index");
+                     "'" + column.reference +
+                         "' is a name, but the source has no header "
+                         "(source.header: false); give a 1-based column index");
   const auto it = std::find(table.header.begin(), table.header.end(), column.reference);
   if (it == table.header.end())
     throw InputError(mapping.file, column.line, column.field,
@@ -80,7 +83,8 @@ int resolve(const ImportMapping& mapping, const CsvTable& table, const SourceCol
 
 class SourceReader {
  public:
-  SourceReader(const ImportMapping& mapping, const CsvTable& table) : mapping_(mapping), table_(table) {}
+  SourceReader(const ImportMapping& mapping, const CsvTable& table)
+      : mapping_(mapping), table_(table) {}
   // scale · value + offset at every row.
   std::vector<double> numbers(const SourceColumn& column) const {
     const int index = resolve(mapping_, table_, column);
@@ -99,8 +103,9 @@ class SourceReader {
       const std::string& text = row.fields[index];
       values.push_back(text.empty() ? decltype(parse(text)){} : parse(text));
       if (!text.empty() && !values.back())
-        throw InputError(table_.file, row.line, column_name(index),
-                         "unknown " + what + " '" + text + "'; expected blank or one of " + allowed);
+        throw InputError(
+            table_.file, row.line, column_name(index),
+            "unknown " + what + " '" + text + "'; expected blank or one of " + allowed);
     }
     return values;
   }
@@ -125,7 +130,8 @@ std::vector<Vec3> read_vector(const ImportMapping& mapping, const SourceReader& 
   return values;
 }
 
-std::vector<JointVector> read_joints(const SourceReader& source, const std::array<SourceColumn, 4>& columns) {
+std::vector<JointVector> read_joints(const SourceReader& source,
+                                     const std::array<SourceColumn, 4>& columns) {
   std::vector<JointVector> values(source.rows());
   for (int j = 0; j < 4; ++j) {
     const std::vector<double> joint = source.numbers(columns[j]);
@@ -135,7 +141,8 @@ std::vector<JointVector> read_joints(const SourceReader& source, const std::arra
 }
 
 // Velocity by central differences (one-sided at the ends): what a differencing encoder sees.
-std::vector<Vec3> differentiate(const std::vector<double>& times_s, const std::vector<Vec3>& positions) {
+std::vector<Vec3> differentiate(const std::vector<double>& times_s,
+                                const std::vector<Vec3>& positions) {
   std::vector<Vec3> velocities(positions.size(), Vec3::Zero());
   const size_t last = positions.size() - 1;
   for (size_t k = 0; k <= last && last > 0; ++k) {
@@ -147,7 +154,9 @@ std::vector<Vec3> differentiate(const std::vector<double>& times_s, const std::v
 
 }  // namespace
 
-ImportMapping ImportMapping::load(const std::string& path) { return read(ConfigMap::load_file(path)); }
+ImportMapping ImportMapping::load(const std::string& path) {
+  return read(ConfigMap::load_file(path));
+}
 
 ImportMapping ImportMapping::read(const ConfigMap& root) {
   ImportMapping mapping;
@@ -160,17 +169,24 @@ ImportMapping ImportMapping::read(const ConfigMap& root) {
                   time.number_or("offset", 0.0), time.line("column"), time.field("column")};
   mapping.start_at_zero = time.boolean_or("start_at_zero", true);
   time.reject_unknown_keys();
-  if (root.has("resample_period_s")) mapping.resample_period_s = root.number("resample_period_s", kPositive);
+  if (root.has("resample_period_s"))
+    mapping.resample_period_s = root.number("resample_period_s", kPositive);
 
-  const ConfigMap columns = root.has("columns") ? root.map("columns") : ConfigMap::load_text("{}", root.file());
+  const ConfigMap columns =
+      root.has("columns") ? root.map("columns") : ConfigMap::load_text("{}", root.file());
   const auto& standard = trace_standard_columns();
   for (const std::string& name : columns.keys()) {
-    if (name == "command") mapping.command = read_source_column(columns, name);
-    else if (name == "mode") mapping.mode = read_source_column(columns, name);
-    else if (name == "time") throw columns.error(name, "map the time under 'time:', not 'columns:'");
+    if (name == "command")
+      mapping.command = read_source_column(columns, name);
+    else if (name == "mode")
+      mapping.mode = read_source_column(columns, name);
+    else if (name == "time")
+      throw columns.error(name, "map the time under 'time:', not 'columns:'");
     else if (std::find(standard.begin() + 1, standard.begin() + 13, name) != standard.begin() + 13)
       mapping.columns.emplace_back(name, read_source_column(columns, name));
-    else throw columns.error(name, "unknown trace column '" + name + "'; expected pos_x ... xd2_z, command or mode");
+    else
+      throw columns.error(
+          name, "unknown trace column '" + name + "'; expected pos_x ... xd2_z, command or mode");
   }
   const bool positions = vector_mapped(mapping, columns, "pos");
   const bool velocities = vector_mapped(mapping, columns, "vel");
@@ -179,17 +195,22 @@ ImportMapping ImportMapping::read(const ConfigMap& root) {
 
   if (root.has("joint_angles")) {
     const ConfigMap joints = root.map("joint_angles");
-    if (positions) throw joints.error("columns", "positions come from pos_x..pos_z or from joint angles, not both");
+    if (positions)
+      throw joints.error("columns",
+                         "positions come from pos_x..pos_z or from joint angles, not both");
     const double scale = joints.number_or("scale", 1.0, kPositive);
     JointAngleSource source_joints;
     source_joints.angles = read_joint_columns(joints, "columns", scale);
     if (joints.has("velocity_columns")) {
-      if (velocities) throw joints.error("velocity_columns", "velocities come from vel_x..vel_z or from joint velocities, not both");
+      if (velocities)
+        throw joints.error("velocity_columns",
+                           "velocities come from vel_x..vel_z or from joint velocities, not both");
       source_joints.velocities = read_joint_columns(joints, "velocity_columns", scale);
     }
     const std::filesystem::path arm = joints.text("arm");
-    source_joints.arm_file = arm.is_absolute() ? arm.string()
-                                               : (std::filesystem::path(mapping.file).parent_path() / arm).string();
+    source_joints.arm_file =
+        arm.is_absolute() ? arm.string()
+                          : (std::filesystem::path(mapping.file).parent_path() / arm).string();
     joints.reject_unknown_keys();
     mapping.joint_angles = std::move(source_joints);
   } else if (!positions) {
@@ -199,7 +220,8 @@ ImportMapping ImportMapping::read(const ConfigMap& root) {
     const ConfigMap extras = root.map("extras");
     for (const std::string& name : extras.keys()) {
       if (std::find(standard.begin(), standard.end(), name) != standard.end())
-        throw extras.error(name, "'" + name + "' is a standard trace column; map it under 'columns:'");
+        throw extras.error(name,
+                           "'" + name + "' is a standard trace column; map it under 'columns:'");
       mapping.extras.emplace_back(name, read_source_column(extras, name));
     }
   }
@@ -241,8 +263,10 @@ Trace import_trace(const ImportMapping& mapping, const std::string& source_path,
   Trace trace;
   trace.samples.resize(times.size());
   const bool setpoint1 = find_column(mapping, "xd1_x"), setpoint2 = find_column(mapping, "xd2_x");
-  const std::vector<Vec3> setpoints1 = setpoint1 ? read_vector(mapping, source, "xd1") : std::vector<Vec3>{};
-  const std::vector<Vec3> setpoints2 = setpoint2 ? read_vector(mapping, source, "xd2") : std::vector<Vec3>{};
+  const std::vector<Vec3> setpoints1 =
+      setpoint1 ? read_vector(mapping, source, "xd1") : std::vector<Vec3>{};
+  const std::vector<Vec3> setpoints2 =
+      setpoint2 ? read_vector(mapping, source, "xd2") : std::vector<Vec3>{};
   for (size_t row = 0; row < times.size(); ++row) {
     TraceSample& s = trace.samples[row];
     s.time_s = times[row];
@@ -252,22 +276,25 @@ Trace import_trace(const ImportMapping& mapping, const std::string& source_path,
     if (setpoint2) s.setpoint2_m = setpoints2[row];
   }
   if (mapping.command) {
-    const auto commands = source.events(*mapping.command, parse_hand_command, "command", hand_command_names());
+    const auto commands =
+        source.events(*mapping.command, parse_hand_command, "command", hand_command_names());
     for (size_t row = 0; row < times.size(); ++row) trace.samples[row].command = commands[row];
   }
   if (mapping.mode) {
     const auto modes = source.events(*mapping.mode, parse_grasp_mode, "mode", grasp_mode_names());
     for (size_t row = 0; row < times.size(); ++row) trace.samples[row].mode = modes[row];
   }
-  for (const auto& [name, column] : mapping.extras) trace.add_extra_column(name, source.numbers(column));
+  for (const auto& [name, column] : mapping.extras)
+    trace.add_extra_column(name, source.numbers(column));
 
   if (mapping.resample_period_s)
     trace = resample(trace, uniform_times(times.front(), times.back(), *mapping.resample_period_s));
 
   const bool needs_task = !setpoint1 || !setpoint2;
   if (needs_task && !task)
-    throw InputError(mapping.file, 0, !setpoint1 ? "columns.xd1_x" : "columns.xd2_x",
-                     "the recording's set points are not mapped; map xd1_* and xd2_* or give a task file");
+    throw InputError(
+        mapping.file, 0, !setpoint1 ? "columns.xd1_x" : "columns.xd2_x",
+        "the recording's set points are not mapped; map xd1_* and xd2_* or give a task file");
   if (task) {
     for (TraceSample& s : trace.samples) {
       if (!setpoint1) s.setpoint1_m = task->wam1.sample(s.time_s).position_m;

@@ -26,8 +26,8 @@ struct SourceColumn {
 };
 
 struct JointAngleSource {
-  std::array<SourceColumn, 4> angles;                    // q1..q4, to rad by `scale`
-  std::optional<std::array<SourceColumn, 4>> velocities; // q̇1..q̇4, to rad/s by the same scale
+  std::array<SourceColumn, 4> angles;                     // q1..q4, to rad by `scale`
+  std::optional<std::array<SourceColumn, 4>> velocities;  // q̇1..q̇4, to rad/s by the same scale
   std::string arm_file;  // arm parameters (configs/arm_wam2.yaml), relative to the mapping
 };
 

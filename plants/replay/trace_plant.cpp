@@ -18,7 +18,8 @@ struct ReplayState final : PlantState {
 
 }  // namespace
 
-TracePlant::TracePlant(Trace trace, std::string file) : trace_(std::move(trace)), file_(std::move(file)) {
+TracePlant::TracePlant(Trace trace, std::string file)
+    : trace_(std::move(trace)), file_(std::move(file)) {
   if (trace_.samples.size() < 2)
     throw InputError(file_, 0, "", "a replayed trace needs at least two samples");
   if (std::abs(trace_.samples.front().time_s) > kTimeTolerance_s)
@@ -41,9 +42,9 @@ std::unique_ptr<PlantState> TracePlant::do_start(const Task&, const TrialConditi
 void TracePlant::do_advance(PlantState& state, const Task&, double time_s) const {
   auto& replay = static_cast<ReplayState&>(state);
   const auto& samples = trace_.samples;
-  const auto after = std::lower_bound(samples.begin() + replay.row, samples.end(),
-                                      time_s - kTimeTolerance_s,
-                                      [](const TraceSample& s, double t) { return s.time_s < t; });
+  const auto after =
+      std::lower_bound(samples.begin() + replay.row, samples.end(), time_s - kTimeTolerance_s,
+                       [](const TraceSample& s, double t) { return s.time_s < t; });
   if (after == samples.end() || std::abs(after->time_s - time_s) > kTimeTolerance_s)
     throw InputError(file_, 0, "time",
                      "replay cannot advance to " + format_number(time_s) +

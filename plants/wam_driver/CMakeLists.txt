@@ -1,7 +1,7 @@
 # The real WAM2 through Barrett's libbarrett. What needs no libbarrett (readings to trace
 # samples, the recorder the 500 Hz loop fills, hand commands due, the task handoff, the
 # driver's config) is part of handover_plants, built and tested everywhere. The libbarrett
-# adapter (barrett_arm, wam_driver_plant) and its program, handover-wam, are built only with
+# adapter (barrett_arm, wam_driver_plant) and its program, handover-wam (tools/wam/), are built only with
 # -DHANDOVER_WITH_LIBBARRETT=ON: libbarrett is GPL-3.0, so handover-wam is GPL-3.0
 # (README.md); nothing else links it.
 target_sources(handover_plants PRIVATE
@@ -34,6 +34,7 @@ target_link_directories(handover_barrett_arm PUBLIC ${BARRETT_LIBRARY_DIRS})
 target_compile_options(handover_barrett_arm PRIVATE ${BARRETT_DEFINITIONS})
 target_link_libraries(handover_barrett_arm PUBLIC ${BARRETT_LIBRARIES})
 
-add_executable(handover-wam run_on_wam.cpp wam_driver_plant.cpp)
-target_link_libraries(handover-wam PRIVATE handover_barrett_arm handover::properties
-  handover::pha handover::plants CLI11::CLI11)
+# The driver plant over the adapter; its program is tools/wam/ (handover-wam).
+add_library(handover_wam_driver wam_driver_plant.cpp)
+add_library(handover::wam_driver ALIAS handover_wam_driver)
+target_link_libraries(handover_wam_driver PUBLIC handover_barrett_arm handover::plants)

@@ -13,7 +13,9 @@ namespace {
 
 BARRETT_UNITS_TYPEDEFS(4);
 
-BarrettArm::Joints to_joints(const Eigen::Matrix<double, 4, 1>& v) { return {v[0], v[1], v[2], v[3]}; }
+BarrettArm::Joints to_joints(const Eigen::Matrix<double, 4, 1>& v) {
+  return {v[0], v[1], v[2], v[3]};
+}
 
 // The controller as a libbarrett System between the WAM's joint outputs and its torque input.
 class TickSystem : public barrett::systems::System {
@@ -48,8 +50,7 @@ class TickSystem : public barrett::systems::System {
 }  // namespace
 
 struct BarrettArm::Parts {
-  explicit Parts(const std::string& config)
-      : products(config.empty() ? nullptr : config.c_str()) {}
+  explicit Parts(const std::string& config) : products(config.empty() ? nullptr : config.c_str()) {}
   barrett::ProductManager products;
   barrett::systems::Wam<4>* wam = nullptr;  // owned by products
   barrett::Hand* hand = nullptr;            // owned by products

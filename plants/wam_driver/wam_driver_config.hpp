@@ -5,8 +5,8 @@
 // Parsed without libbarrett, so a bad file is caught and tested everywhere.
 #include <string>
 
-#include "plants/arm/impedance_controller.hpp"
-#include "plants/arm/wam4_model.hpp"
+#include "robot/impedance_controller.hpp"
+#include "robot/wam4_model.hpp"
 
 namespace handover {
 

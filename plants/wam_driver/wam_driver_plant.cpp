@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "plants/arm/reachability.hpp"
 #include "plants/wam_driver/task_handoff.hpp"
 #include "plants/wam_driver/wam_recording.hpp"
+#include "robot/reachability.hpp"
 
 namespace handover {
 namespace {
@@ -23,22 +23,21 @@ JointVector joint_vector(const BarrettArm::Joints& joints) {
 // for the newest plan the trial published, and the reading recorded.
 class TickController final : public BarrettArm::Controller {
  public:
-  TickController(const ArmModel& model, const ImpedanceGains& gains, double period_s,
-                 TaskHandoff& task, WamRecorder& recorder)
-      : model_(model), gains_(gains), period_s_(period_s), task_(task), recorder_(recorder) {}
+  TickController(const ArmController& controller, double period_s, TaskHandoff& task,
+                 WamRecorder& recorder)
+      : controller_(controller), period_s_(period_s), task_(task), recorder_(recorder) {}
 
   void tick(long index, const BarrettArm::Joints& angles, const BarrettArm::Joints& rates,
             BarrettArm::Joints& torques) noexcept override {
     const double t = static_cast<double>(index) * period_s_;
     const JointVector q = joint_vector(angles), q_rate = joint_vector(rates);
-    const JointTorques tau = control_tick(model_, task_.current().wam2, gains_, q, q_rate, t);
+    const JointTorques tau = controller_.tick(task_.current().wam2, q, q_rate, t);
     Eigen::Map<JointVector>(torques.data()) = tau;
     recorder_.push({t, q, q_rate, tau});
   }
 
  private:
-  const ArmModel& model_;
-  const ImpedanceGains& gains_;
+  const ArmController& controller_;
   const double period_s_;
   TaskHandoff& task_;
   WamRecorder& recorder_;
@@ -47,18 +46,18 @@ class TickController final : public BarrettArm::Controller {
 // One trial. Ending it, normally or by an error, hands the arm back to libbarrett's hold.
 struct WamTrial final : PlantState {
   WamTrial(BarrettArm& barrett_arm, const Task& task, const WamDriverConfig& config,
-           const ArmModel& controller_model, std::atomic<bool>& in_trial)
+           const ArmController& wam2_controller, std::atomic<bool>& in_trial)
       : arm(barrett_arm),
         handoff(task),
         recorder(config.recorder_capacity(task.duration_s)),
-        controller(controller_model, config.controller.gains, config.control_period_s, handoff,
-                   recorder),
+        controller(wam2_controller, config.control_period_s, handoff, recorder),
         busy(in_trial) {}
   ~WamTrial() override {
     try {
       arm.hold();
     } catch (const std::exception& error) {  // a destructor must not throw; the E-stop remains
-      std::cerr << "wam plant: handing WAM2 back to libbarrett's hold failed: " << error.what() << '\n';
+      std::cerr << "wam plant: handing WAM2 back to libbarrett's hold failed: " << error.what()
+                << '\n';
     }
     busy = false;
   }
@@ -76,7 +75,8 @@ void wait_for_reading(const WamTrial& trial, double time_s, double timeout_s) {
   size_t seen = trial.recorder.size();
   auto last_progress = std::chrono::steady_clock::now();
   while (seen == 0 || trial.recorder[seen - 1].time_s < time_s - kTimeTolerance_s) {
-    if (trial.recorder.overflowed()) throw std::runtime_error("wam plant: the recorder is full" + at());
+    if (trial.recorder.overflowed())
+      throw std::runtime_error("wam plant: the recorder is full" + at());
     if (!trial.arm.active())
       throw std::runtime_error("wam plant: WAM2 left active mode (E-stop or Shift-idle)" + at());
     std::this_thread::sleep_for(kPollPeriod);
@@ -96,7 +96,7 @@ void wait_for_reading(const WamTrial& trial, double time_s, double timeout_s) {
 WamDriverPlant::WamDriverPlant(WamDriverConfig config)
     : config_(std::move(config)),
       kinematics_(config_.wam2),
-      controller_model_(with_scaled_masses(config_.wam2, config_.controller.model_mass_scale)),
+      controller_(config_.wam2, config_.controller),
       arm_(std::make_unique<BarrettArm>(config_.product_manager_config, config_.control_period_s,
                                         config_.hand)) {}
 
@@ -111,8 +111,9 @@ std::unique_ptr<PlantState> WamDriverPlant::do_start(const Task& task,
   if (in_trial_.exchange(true)) throw std::logic_error("wam plant: one trial at a time");
   BarrettArm::Joints angles;
   Eigen::Map<JointVector>(angles.data()) = initial;
-  arm_->move_to(angles, config_.approach_velocity_rad_per_s, config_.approach_acceleration_rad_per_s2);
-  auto trial = std::make_unique<WamTrial>(*arm_, task, config_, controller_model_, in_trial_);
+  arm_->move_to(angles, config_.approach_velocity_rad_per_s,
+                config_.approach_acceleration_rad_per_s2);
+  auto trial = std::make_unique<WamTrial>(*arm_, task, config_, controller_, in_trial_);
   arm_->start(trial->controller);
   wait_for_reading(*trial, 0.0, config_.reading_timeout_s);
   return trial;
@@ -130,7 +131,8 @@ void WamDriverPlant::do_advance(PlantState& state, const Task& task, double time
 PlantSample WamDriverPlant::do_sample(PlantState& state, const Task& task) const {
   const auto& trial = static_cast<const WamTrial&>(state);
   const std::optional<WamReading> reading = trial.recorder.latest_at(state.time_s);
-  if (!reading) throw std::logic_error("wam plant: no reading at " + std::to_string(state.time_s) + " s");
+  if (!reading)
+    throw std::logic_error("wam plant: no reading at " + std::to_string(state.time_s) + " s");
   PlantSample sample = wam2_sample(kinematics_, task, *reading);
   sample.sample.time_s = state.time_s;  // the row's time; the reading's is within a tick of it
   return sample;

@@ -1,17 +1,18 @@
 #pragma once
 // The real WAM2 as a Plant (built only with -DHANDOVER_WITH_LIBBARRETT=ON). A thin adapter:
-// libbarrett's 500 Hz loop (BarrettArm) runs control_tick, the simulated arm's controller, on
-// the WAM's joint readings and pushes each reading into a WamRecorder; advancing publishes the
+// libbarrett's 500 Hz loop (BarrettArm) runs ArmController::tick, the simulated arm's controller,
+// on the WAM's joint readings and pushes each reading into a WamRecorder; advancing publishes the
 // task to the loop, sends the due hand commands, and waits for the loop to reach the time; a
 // sample is wam2_sample of the latest reading. No true mode: a real arm has none. One trial at
 // a time: there is one arm.
 #include <atomic>
 #include <memory>
 
-#include "plants/arm/arm_model.hpp"
 #include "plants/plant.hpp"
 #include "plants/wam_driver/barrett_arm.hpp"
 #include "plants/wam_driver/wam_driver_config.hpp"
+#include "robot/arm_model.hpp"
+#include "robot/impedance_controller.hpp"
 
 namespace handover {
 
@@ -31,8 +32,8 @@ class WamDriverPlant final : public Plant {
   PlantSample do_sample(PlantState& state, const Task& task) const override;
 
   WamDriverConfig config_;
-  ArmModel kinematics_;        // the trace's forward kinematics: the arm file
-  ArmModel controller_model_;  // what the controller believes (the masses scaled)
+  ArmModel kinematics_;       // the trace's forward kinematics: the arm file
+  ArmController controller_;  // WAM2's, the simulated arm's controller
   std::unique_ptr<BarrettArm> arm_;
   mutable std::atomic<bool> in_trial_{false};
 };

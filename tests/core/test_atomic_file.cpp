@@ -1,7 +1,5 @@
 // AtomicFile: a file appears under its name only when complete, and a failed write (a full
 // disk, simulated with a file-size limit) is an error that leaves nothing behind.
-#include "core/atomic_file.hpp"
-
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -9,9 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include "core/atomic_file.hpp"
+#include "core/text_file.hpp"
 #include "support/input_error.hpp"
 #include "support/temp_dir.hpp"
-#include "core/text_file.hpp"
 
 namespace handover {
 namespace {

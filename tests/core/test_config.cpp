@@ -1,7 +1,6 @@
-#include "core/config.hpp"
-
 #include <gtest/gtest.h>
 
+#include "core/config.hpp"
 #include "support/input_error.hpp"
 
 namespace handover {
@@ -22,7 +21,8 @@ TEST(ConfigMap, ErrorsNameFileLineAndField) {
   ConfigMap map = ConfigMap::load_text("a: 1\nnested:\n  mass_kg: -2\n", "m.yaml");
   EXPECT_EQ(input_error_message([&] { map.map("nested").number("mass_kg", kPositive); }),
             "m.yaml:3: field 'nested.mass_kg': value -2 outside the allowed range (0, inf)");
-  EXPECT_EQ(input_error_message([&] { map.number("b"); }), "m.yaml:1: field 'b': missing required field");
+  EXPECT_EQ(input_error_message([&] { map.number("b"); }),
+            "m.yaml:1: field 'b': missing required field");
 }
 
 TEST(ConfigMap, RejectsUnknownKeysWithTheirLine) {
@@ -36,12 +36,16 @@ TEST(ConfigMap, RejectsNonNumbersAndNaN) {
   ConfigMap map = ConfigMap::load_text("a: abc\nb: .nan\nc: [1, 2]\n", "n.yaml");
   EXPECT_EQ(input_error_message([&] { map.number("a"); }),
             "n.yaml:1: field 'a': expected a number, found 'abc'");
-  EXPECT_EQ(input_error_message([&] { map.number("b"); }), "n.yaml:2: field 'b': expected a finite number");
-  EXPECT_EQ(input_error_message([&] { map.vector3("c"); }), "n.yaml:3: field 'c': expected a list of 3 numbers");
+  EXPECT_EQ(input_error_message([&] { map.number("b"); }),
+            "n.yaml:2: field 'b': expected a finite number");
+  EXPECT_EQ(input_error_message([&] { map.vector3("c"); }),
+            "n.yaml:3: field 'c': expected a list of 3 numbers");
 }
 
 TEST(ConfigMap, MalformedYamlNamesTheLine) {
-  EXPECT_EQ(input_error_message([] { ConfigMap::load_text("a: [1, 2\nb: 3\n", "bad.yaml"); }).substr(0, 11),
+  EXPECT_EQ(input_error_message([] {
+              ConfigMap::load_text("a: [1, 2\nb: 3\n", "bad.yaml");
+            }).substr(0, 11),
             "bad.yaml:2:");
   EXPECT_EQ(input_error_message([] { ConfigMap::load_text("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml: expected a YAML mapping at the top level");

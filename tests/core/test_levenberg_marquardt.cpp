@@ -1,9 +1,9 @@
-#include "core/levenberg_marquardt.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "core/levenberg_marquardt.hpp"
 
 namespace handover {
 namespace {

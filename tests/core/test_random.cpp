@@ -1,8 +1,8 @@
-#include "core/random.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "core/random.hpp"
 
 namespace handover {
 namespace {

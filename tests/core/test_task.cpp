@@ -1,8 +1,7 @@
-#include "core/task.hpp"
-
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/task.hpp"
 
 namespace handover {
 namespace {
@@ -16,10 +15,9 @@ TEST(TaskConfig, ShippedScenariosHaveMODELmdOutcomes) {
     std::string scenario;
     GraspMode after_wam2_close, after_wam1_open, after_wam2_open;
   };
-  for (const Expected& e : {Expected{"transfer", both, WAM2, empty},
-                            Expected{"missed", empty, empty, empty},
-                            Expected{"stuck", both, both, empty},
-                            Expected{"slipped", both, empty, empty}}) {
+  for (const Expected& e :
+       {Expected{"transfer", both, WAM2, empty}, Expected{"missed", empty, empty, empty},
+        Expected{"stuck", both, both, empty}, Expected{"slipped", both, empty, empty}}) {
     const Task task = config.task(e.scenario);
     GraspMode mode = task.initial_mode;
     EXPECT_EQ(mode, empty);
@@ -28,8 +26,8 @@ TEST(TaskConfig, ShippedScenariosHaveMODELmdOutcomes) {
       mode = task.outcomes.after(window.command, mode);
       if (window.command != HandCommand::WAM1_CLOSE) sequence.push_back(mode);
     }
-    EXPECT_EQ(sequence, (std::vector<GraspMode>{e.after_wam2_close, e.after_wam1_open,
-                                                e.after_wam2_open}))
+    EXPECT_EQ(sequence,
+              (std::vector<GraspMode>{e.after_wam2_close, e.after_wam1_open, e.after_wam2_open}))
         << e.scenario;
   }
 }
@@ -82,7 +80,8 @@ TEST(TaskConfig, RejectsBadFiles) {
   EXPECT_EQ(error_for(kMinimal + "commands: [{command: WAM2-OPEN, start_s: 1, duration_s: 1},"
                                  " {command: WAM2-CLOSE, start_s: 1.5, duration_s: 1}]\n"),
             "t.yaml:6: field 'commands': command windows overlap: WAM2-OPEN and WAM2-CLOSE");
-  EXPECT_EQ(error_for(kMinimal + "commands: []\nextra: 1\n"), "t.yaml:7: field 'extra': unknown key");
+  EXPECT_EQ(error_for(kMinimal + "commands: []\nextra: 1\n"),
+            "t.yaml:7: field 'extra': unknown key");
   EXPECT_EQ(error_for("duration_s: 10\nwam1: {waypoints: [{time_s: 0, position_m: [0, 0]}]}\n"),
             "t.yaml:2: field 'wam1.waypoints[0].position_m': expected a list of 3 numbers");
 }

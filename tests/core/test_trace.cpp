@@ -1,6 +1,3 @@
-#include "core/trace.hpp"
-#include "core/text_file.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +5,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
+#include "core/trace.hpp"
 #include "support/temp_dir.hpp"
 
 namespace handover {

@@ -1,14 +1,14 @@
-#include "core/trace_comparison.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "core/trace_comparison.hpp"
+
 namespace handover {
 namespace {
 
-// A smooth motion with a set-point step every 6 s (so there are steady stretches), sampled at 0.1 s;
-// `delay_s` shifts the motion later in time, `offset_m` is added to pos_x.
+// A smooth motion with a set-point step every 6 s (so there are steady stretches), sampled at 0.1
+// s; `delay_s` shifts the motion later in time, `offset_m` is added to pos_x.
 Trace motion(double delay_s, double offset_m) {
   Trace trace;
   for (int k = 0; k <= 400; ++k) {

@@ -1,6 +1,6 @@
-#include "core/trace_resampling.hpp"
-
 #include <gtest/gtest.h>
+
+#include "core/trace_resampling.hpp"
 
 namespace handover {
 namespace {

@@ -1,12 +1,13 @@
-#include "core/trajectory.hpp"
-
 #include <gtest/gtest.h>
+
+#include "core/trajectory.hpp"
 
 namespace handover {
 namespace {
 
 Trajectory three_points() {
-  return Trajectory({{0.0, {0, 0, 0}, 0.0}, {2.0, {1.0, -0.5, 0.2}, 0.4}, {5.0, {1.0, 0.5, 0.0}, 0.0}});
+  return Trajectory(
+      {{0.0, {0, 0, 0}, 0.0}, {2.0, {1.0, -0.5, 0.2}, 0.4}, {5.0, {1.0, 0.5, 0.0}, 0.0}});
 }
 
 TEST(Trajectory, PassesThroughWaypointsAtRest) {

@@ -1,9 +1,9 @@
-// Fuzzes the STL formula parser (properties/formula.hpp). An accepted formula must also print
+// Fuzzes the STL formula parser (stl/formula.hpp). An accepted formula must also print
 // to text that parses back (to_string promises a round trip).
 #include <cstdlib>
 
 #include "fuzz_input.hpp"
-#include "properties/formula.hpp"
+#include "stl/formula.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = handover::fuzz::as_text(data, size);

@@ -18,7 +18,8 @@ inline Trace simulated_trace(const std::string& scenario, double mass_kg, uint64
 inline EstimatorInputs handover_window(const PhaModel& model, const std::string& scenario,
                                        uint64_t trial) {
   Trace trace = simulated_trace(scenario, 1.175, trial);
-  trace.samples = std::vector<TraceSample>(trace.samples.begin() + 330, trace.samples.begin() + 376);
+  trace.samples =
+      std::vector<TraceSample>(trace.samples.begin() + 330, trace.samples.begin() + 376);
   return bind_trace(model, trace, "window");
 }
 

@@ -1,9 +1,8 @@
-#include "pha/discretisation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "pha/discretisation.hpp"
 #include "plants/cvode_integrator.hpp"
 
 namespace handover {

@@ -1,5 +1,3 @@
-#include "pha/estimator.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <new>
 
 #include "handover_window.hpp"
+#include "pha/estimator.hpp"
 
 // Counts heap allocations while a test asks for it: estimator steps must make none.
 namespace {
@@ -39,7 +38,7 @@ TEST(Estimator, MakeEstimatorKnowsEveryNameAndRejectsOthers) {
   EXPECT_THROW(make_estimator("particle", discrete), std::invalid_argument);
 }
 
-// MODEL.md's requirement on the command windows: with uninformative observations (every mode
+// docs/model.md's requirement on the command windows: with uninformative observations (every mode
 // given the same dynamics) the mode probabilities after a window equal Table 1's row.
 TEST(Estimator, EveryEstimatorHoldsTable1WithUninformativeObservations) {
   for (const char* name : kEstimatorNames)
@@ -56,7 +55,8 @@ TEST(Estimator, EveryEstimatorHoldsTable1WithUninformativeObservations) {
         for (int k = 0; k < model.command_window_steps; ++k) estimator->step(command, u, y);
         for (int k = 0; k < 5; ++k) estimator->step(-1, u, y);
         const Eigen::VectorXd expected = model.transitions[command].row(from).transpose();
-        EXPECT_LE((estimator->estimate().mode_probabilities - expected).cwiseAbs().maxCoeff(), 1e-12)
+        EXPECT_LE((estimator->estimate().mode_probabilities - expected).cwiseAbs().maxCoeff(),
+                  1e-12)
             << name << ": " << model.commands[command] << " from " << model.modes[from];
       }
 }
@@ -67,7 +67,8 @@ TEST(Estimator, EveryEstimatorsModeMarginalsSumToOne) {
   for (const char* name : kEstimatorNames)
     for (const std::string scenario : {"transfer", "missed", "stuck", "slipped"}) {
       auto estimator = make_estimator(name, discrete, {.k = 5});
-      for (const EstimateRow& row : estimate_trace(*estimator, handover_window(model, scenario, 2))) {
+      for (const EstimateRow& row :
+           estimate_trace(*estimator, handover_window(model, scenario, 2))) {
         EXPECT_NEAR(row.mode_probabilities.sum(), 1.0, 1e-12) << name << ' ' << scenario;
         EXPECT_GE(row.mode_probabilities.minCoeff(), 0.0);
       }

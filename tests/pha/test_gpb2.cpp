@@ -1,7 +1,6 @@
-#include "pha/gpb2.hpp"
-
 #include <gtest/gtest.h>
 
+#include "pha/gpb2.hpp"
 #include "pha/imm.hpp"
 #include "scalar_model.hpp"
 
@@ -28,8 +27,8 @@ TEST(Gpb2, EqualsImmAndAKalmanFilterWithOneMode) {
     const double gain = predicted_variance / (predicted_variance + 1.0);
     mean = predicted_mean + gain * (ys[k] - predicted_mean);
     variance = (1.0 - gain) * predicted_variance;
-    for (const HybridEstimator* e : {static_cast<const HybridEstimator*>(&gpb2),
-                                     static_cast<const HybridEstimator*>(&imm)}) {
+    for (const HybridEstimator* e :
+         {static_cast<const HybridEstimator*>(&gpb2), static_cast<const HybridEstimator*>(&imm)}) {
       EXPECT_NEAR(e->estimate().state_mean[0], mean, 1e-12) << e->name() << " step " << k;
       EXPECT_NEAR(e->estimate().state_covariance(0, 0), variance, 1e-12) << e->name();
       EXPECT_NEAR(e->estimate().mode_probabilities[0], 1.0, 1e-12) << e->name();

@@ -1,7 +1,6 @@
-#include "pha/imm.hpp"
-
 #include <gtest/gtest.h>
 
+#include "pha/imm.hpp"
 #include "scalar_model.hpp"
 
 namespace handover {
@@ -13,7 +12,8 @@ namespace {
 TEST(Imm, MatchesAHandDerivedStep) {
   Eigen::MatrixXd outcome(2, 2);
   outcome << 0.5, 0.5, 0.0, 1.0;
-  const DiscreteModel model = discretise(scalar_model({0.0, 1.0}, outcome, Eigen::Vector2d(0.6, 0.4), 1));
+  const DiscreteModel model =
+      discretise(scalar_model({0.0, 1.0}, outcome, Eigen::Vector2d(0.6, 0.4), 1));
   ImmEstimator imm(model);
   const Eigen::VectorXd none(0);
   // y₀ = 0: K = 1/2, both modes hold N(0, 0.5).

@@ -1,8 +1,7 @@
-#include "pha/impedance_calibration.hpp"
-
 #include <gtest/gtest.h>
 
 #include "core/task.hpp"
+#include "pha/impedance_calibration.hpp"
 #include "pha/model.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 #include "support/temp_dir.hpp"
@@ -32,7 +31,8 @@ Task excitation_task(bool grasp) {
   for (int move = 0; move < 19; ++move) {
     Eigen::Vector3d next = waypoints.back().position_m;
     next[move % 3] += (move / 3) % 2 == 0 ? 0.05 : -0.05;
-    const double start_s = 2.0 * (move + 1) - 0.25 + (move >= 9 ? 2.0 : 0.0);  // knots off the 0.1 s grid
+    const double start_s =
+        2.0 * (move + 1) - 0.25 + (move >= 9 ? 2.0 : 0.0);  // knots off the 0.1 s grid
     waypoints.push_back({start_s, waypoints.back().position_m, 0.0});
     waypoints.push_back({start_s + 0.3, next, 0.0});
   }
@@ -64,8 +64,10 @@ TEST(ImpedanceCalibration, RecoversKnownParametersFromAnEndpointPlantRun) {
   const ImpedanceParameters& truth = plant_config.impedance;
   EXPECT_NEAR(s.estimate.wam2_mass_kg / truth.wam2_mass_kg, 1.0, 0.02) << s.BriefReport();
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(s.estimate.stiffness_N_per_m[i] / truth.wam2_stiffness_N_per_m[i], 1.0, 0.02) << s.BriefReport();
-    EXPECT_NEAR(s.estimate.damping_N_s_per_m[i] / truth.wam2_damping_N_s_per_m[i], 1.0, 0.02) << s.BriefReport();
+    EXPECT_NEAR(s.estimate.stiffness_N_per_m[i] / truth.wam2_stiffness_N_per_m[i], 1.0, 0.02)
+        << s.BriefReport();
+    EXPECT_NEAR(s.estimate.damping_N_s_per_m[i] / truth.wam2_damping_N_s_per_m[i], 1.0, 0.02)
+        << s.BriefReport();
     EXPECT_NEAR(s.estimate.bias_force_N[i], 0.0, 0.1) << s.BriefReport();
     EXPECT_GT(s.standard_error.stiffness_N_per_m[i], 0.0);
   }
@@ -73,7 +75,8 @@ TEST(ImpedanceCalibration, RecoversKnownParametersFromAnEndpointPlantRun) {
 
 TEST(ImpedanceCalibration, WithoutHeldSegmentsTheMassIsHeld) {
   const EndpointPlant plant(known_plant());
-  const Trace trace = simulate(plant, excitation_task(false), {2.05, 4, 0}, 0.1);  // empty throughout
+  const Trace trace =
+      simulate(plant, excitation_task(false), {2.05, 4, 0}, 0.1);  // empty throughout
   const CalibrationSummary s = calibrate_impedance(trace, true_modes(trace), ImpedanceParameters{});
   EXPECT_FALSE(s.mass_fitted);
   EXPECT_EQ(s.estimate.wam2_mass_kg, 3.0);

@@ -1,9 +1,9 @@
-#include "pha/innovation_consistency.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <random>
+
+#include "pha/innovation_consistency.hpp"
 
 namespace handover {
 namespace {
@@ -67,7 +67,8 @@ TEST(InnovationConsistency, TwiceTheStiffnessIsDetected) {
     stiffer.dynamics[0].B(3 + i, 3 + i) *= 2.0;
   }
   const EstimatorInputs in = sample_trace(discretise(stiffer), 0, 600, 5);
-  const InnovationConsistency c = innovation_consistency(discretise(shipped_model()), in, in.true_modes);
+  const InnovationConsistency c =
+      innovation_consistency(discretise(shipped_model()), in, in.true_modes);
   EXPECT_FALSE(c.consistent) << c.BriefReport();
   EXPECT_GT(c.mean_nis, c.upper_bound);
 }
@@ -75,7 +76,8 @@ TEST(InnovationConsistency, TwiceTheStiffnessIsDetected) {
 TEST(InnovationConsistency, ThreeTimesTheMassIsDetected) {
   const DiscreteModel heavy = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 3 * 2.05));
   const EstimatorInputs in = sample_trace(heavy, 1, 600, 9);  // mode WAM2 carries the object
-  const InnovationConsistency c = innovation_consistency(discretise(shipped_model()), in, in.true_modes);
+  const InnovationConsistency c =
+      innovation_consistency(discretise(shipped_model()), in, in.true_modes);
   EXPECT_FALSE(c.consistent) << c.BriefReport();
 }
 

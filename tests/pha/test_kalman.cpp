@@ -1,10 +1,10 @@
-#include "pha/kalman.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+
+#include "pha/kalman.hpp"
 
 namespace handover {
 namespace {

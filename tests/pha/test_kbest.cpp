@@ -1,9 +1,8 @@
-#include "pha/kbest.hpp"
-
 #include <gtest/gtest.h>
 
 #include "handover_window.hpp"
 #include "pha/exact.hpp"
+#include "pha/kbest.hpp"
 
 namespace handover {
 namespace {
@@ -88,7 +87,8 @@ TEST(KBest, KEqualOneKeepsOneTrajectoryAndReportsLostMass) {
   EXPECT_THROW(KBestEstimator(discrete, KBestOptions{.k = 0}), std::invalid_argument);
 }
 
-// A history reaching back past the first command never merges two trajectories: kbest-merge is then k-best.
+// A history reaching back past the first command never merges two trajectories: kbest-merge is then
+// k-best.
 TEST(KBest, MergeWithAHistoryLongerThanTheHorizonEqualsUnprunedKBest) {
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
   const DiscreteModel discrete = discretise(model);
@@ -96,8 +96,8 @@ TEST(KBest, MergeWithAHistoryLongerThanTheHorizonEqualsUnprunedKBest) {
     const EstimatorInputs inputs = handover_window(model, scenario, 1);
     // Trajectories part at the sample after the first command (sample f + 1); at the last
     // sample N − 1 the key's 40 modes reach back to sample N − 40, so N − 40 ≤ f + 1 is needed.
-    const auto first_command = std::find_if(inputs.commands.begin(), inputs.commands.end(),
-                                            [](int c) { return c >= 0; });
+    const auto first_command =
+        std::find_if(inputs.commands.begin(), inputs.commands.end(), [](int c) { return c >= 0; });
     ASSERT_GE(first_command - inputs.commands.begin() + 41, std::ssize(inputs.commands));
     KBestEstimator kbest(discrete, KBestOptions{.k = 100000});
     KBestEstimator merge(discrete, KBestOptions{.k = 100000, .merge_history_steps = 39});

@@ -1,6 +1,3 @@
-#include "pha/model.hpp"
-#include "core/text_file.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -8,6 +5,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
+#include "pha/model.hpp"
 
 namespace handover {
 namespace {
@@ -17,7 +16,8 @@ const std::string kModelFile = std::string(HANDOVER_CONFIG_DIR) + "/pha_model.ya
 TEST(PhaModel, ShippedModelIsEqs4To6AndTable1) {
   const PhaModel model = PhaModel::load(kModelFile, 1.175);
   ASSERT_EQ(model.mode_count(), 3);
-  // Mode both, z axis: ẍ = [−m g + K_P2 (x_d2 − x) − K_D2 ẋ + K_P1 (x_d1 − x) − K_D1 ẋ] / (m1+m2+m).
+  // Mode both, z axis: ẍ = [−m g + K_P2 (x_d2 − x) − K_D2 ẋ + K_P1 (x_d1 − x) − K_D1 ẋ] /
+  // (m1+m2+m).
   const ModeDynamics& both = model.dynamics[2];
   const double mass = 3.0 + 3.0 + 1.175;
   EXPECT_DOUBLE_EQ(both.A(5, 2), -1000.0 / mass);
@@ -31,8 +31,8 @@ TEST(PhaModel, ShippedModelIsEqs4To6AndTable1) {
 }
 
 std::string error_for(const std::string& edit_from, const std::string& edit_to) {
-  const std::string edited = std::regex_replace(read_text_file(kModelFile), std::regex(edit_from), edit_to,
-                                                std::regex_constants::format_first_only);
+  const std::string edited = std::regex_replace(read_text_file(kModelFile), std::regex(edit_from),
+                                                edit_to, std::regex_constants::format_first_only);
   try {
     PhaModel::read(ConfigMap::load_text(edited, "model.yaml"));
   } catch (const InputError& e) {
@@ -93,8 +93,9 @@ TEST(PhaModel, RejectsNonPositiveDefiniteCovariance) {
     PhaModel::read(ConfigMap::load_text(text, "linear.yaml"));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("observation_noise': covariance must be positive definite"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("observation_noise': covariance must be positive definite"),
+        std::string::npos)
         << e.what();
   }
 }

@@ -1,6 +1,6 @@
-#include "pha/scoring.hpp"
-
 #include <gtest/gtest.h>
+
+#include "pha/scoring.hpp"
 
 namespace handover {
 namespace {

@@ -6,4 +6,6 @@ add_subdirectory(arm)
 handover_test(test_plants_wam_driver
   SOURCES wam_driver/test_wam_recording.cpp wam_driver/test_wam_driver_config.cpp
   LIBRARIES handover::plants)
-add_subdirectory(bullet)
+if(HANDOVER_WITH_BULLET)
+  add_subdirectory(bullet)
+endif()

@@ -1,8 +1,8 @@
-#include "plants/cvode_integrator.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "plants/cvode_integrator.hpp"
 
 namespace handover {
 namespace {

@@ -1,6 +1,6 @@
-#include "plants/plant.hpp"
-
 #include <gtest/gtest.h>
+
+#include "plants/plant.hpp"
 
 namespace handover {
 namespace {

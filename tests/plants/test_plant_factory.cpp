@@ -1,9 +1,8 @@
-#include "plants/plant_factory.hpp"
-
 #include <gtest/gtest.h>
 
 #include "plants/arm/two_arm_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/plant_factory.hpp"
 #include "support/input_error.hpp"
 
 namespace handover {
@@ -32,7 +31,8 @@ TEST(PlantFactory, OverridesChangeThePlantsOwnConfig) {
   const PlantFactory endpoint("endpoint", "");
   const auto nominal = dynamic_cast<const EndpointPlant&>(*endpoint.make().plant).config();
   const PlantChoice changed =
-      endpoint.make({{"impedance.wam2_mass_kg", 1.5, true}, {"unmodelled_effects.coulomb_friction_N", 0.25, false}});
+      endpoint.make({{"impedance.wam2_mass_kg", 1.5, true},
+                     {"unmodelled_effects.coulomb_friction_N", 0.25, false}});
   const auto& config = dynamic_cast<const EndpointPlant&>(*changed.plant).config();
   EXPECT_DOUBLE_EQ(config.impedance.wam2_mass_kg, 1.5 * nominal.impedance.wam2_mass_kg);
   EXPECT_EQ(config.effects.coulomb_friction_N, 0.25);
@@ -45,11 +45,15 @@ TEST(PlantFactory, OverridesChangeThePlantsOwnConfig) {
   EXPECT_EQ(arm_config.noise.velocity_sigma_m_per_s, 0.0);
 
   // The plant's own validation applies to changed values, and unknown fields are named.
-  EXPECT_EQ(testing::input_error_message(
-                [&] { endpoint.make({{"unmodelled_effects.coulomb_friction_N", -1.0, false}}); }),
-            kConfigDir + "/plant_endpoint.yaml:14: field 'unmodelled_effects.coulomb_friction_N': value -1 "
-                         "outside the allowed range [0, inf)");
-  EXPECT_NE(testing::input_error_message([&] { endpoint.make({{"impedance.m2", 1.0, false}}); })
+  EXPECT_EQ(testing::input_error_message([&] {
+              endpoint.make({{"unmodelled_effects.coulomb_friction_N", -1.0, false}});
+            }),
+            kConfigDir +
+                "/plant_endpoint.yaml:14: field 'unmodelled_effects.coulomb_friction_N': value -1 "
+                "outside the allowed range [0, inf)");
+  EXPECT_NE(testing::input_error_message([&] {
+              endpoint.make({{"impedance.m2", 1.0, false}});
+            })
                 .find("field 'impedance.m2': no number here to set; the numbers of this file: "
                       "impedance.wam1_mass_kg"),
             std::string::npos);

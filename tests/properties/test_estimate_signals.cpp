@@ -1,5 +1,3 @@
-#include "properties/estimate_signals.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +5,10 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "plants/endpoint/endpoint_plant.hpp"
+#include "properties/estimate_signals.hpp"
 #include "properties/property_suite.hpp"
+#include "simulation/online_trial.hpp"
 #include "support/temp_dir.hpp"
 
 namespace handover {
@@ -55,9 +56,16 @@ Trace estimated_trace(double scale, bool with_truth) {
     for (int axis = 0; axis < 3; ++axis) {
       // e = L z with L the Cholesky factor of P.
       const double z1 = noise.normal(0.0, 1.0), z2 = noise.normal(0.0, 1.0);
-      const double e_position = std::sqrt(a) * z1, e_velocity = b / std::sqrt(a) * z1 + std::sqrt(c - b * b / a) * z2;
+      const double e_position = std::sqrt(a) * z1,
+                   e_velocity = b / std::sqrt(a) * z1 + std::sqrt(c - b * b / a) * z2;
       const double truth = std::sin(0.1 * i + axis), true_velocity = std::cos(0.1 * i + axis);
-      const double values[7] = {truth + scale * e_position, true_velocity + scale * e_velocity, truth, true_velocity, a, b, c};
+      const double values[7] = {truth + scale * e_position,
+                                true_velocity + scale * e_velocity,
+                                truth,
+                                true_velocity,
+                                a,
+                                b,
+                                c};
       for (int k = 0; k < 7; ++k) columns[1 + 7 * axis + k].push_back(values[k]);
     }
   }
@@ -65,8 +73,9 @@ Trace estimated_trace(double scale, bool with_truth) {
   const std::string axes[3] = {"x", "y", "z"};
   for (int axis = 0; axis < 3; ++axis) {
     const std::string& s = axes[axis];
-    const std::string names[7] = {"est_" + s, "est_v" + s, "true_" + s, "true_v" + s, "cov_" + s + "_" + s,
-                                  "cov_" + s + "_v" + s, "cov_v" + s + "_v" + s};
+    const std::string names[7] = {
+        "est_" + s,           "est_v" + s,           "true_" + s,           "true_v" + s,
+        "cov_" + s + "_" + s, "cov_" + s + "_v" + s, "cov_v" + s + "_v" + s};
     for (int k = 0; k < 7; ++k)
       if (with_truth || k < 2 || k > 3) trace.add_extra_column(names[k], columns[1 + 7 * axis + k]);
   }
@@ -74,14 +83,17 @@ Trace estimated_trace(double scale, bool with_truth) {
 }
 
 Verdict verdict_of(const std::string& suite_file, const std::string& property, const Trace& trace) {
-  const PropertySuite suite = PropertySuite::load_file(std::string(HANDOVER_CONFIG_DIR) + "/suites/" + suite_file);
+  const PropertySuite suite =
+      PropertySuite::load_file(std::string(HANDOVER_CONFIG_DIR) + "/suites/" + suite_file);
   for (const PropertyResult& r : check_suite(suite, make_run_signal_table(trace)).results)
     if (r.name == property) return r.verdict;
   ADD_FAILURE() << "no " << property << " in " << suite_file;
   return Verdict::not_applicable;
 }
 
-Verdict nees_verdict(const Trace& trace) { return verdict_of("consistency.yaml", "nees_consistent", trace); }
+Verdict nees_verdict(const Trace& trace) {
+  return verdict_of("consistency.yaml", "nees_consistent", trace);
+}
 
 TEST(EstimateSignals, NeesIsChiSquareForErrorsDrawnFromTheCovariance) {
   const SignalTable table = make_run_signal_table(estimated_trace(1.0, true));
@@ -115,11 +127,10 @@ TEST(EstimateSignals, TrackingErrorIsTheDistanceToTheSetPoint) {
 
 TEST(EstimateSignals, AddsTheEstimateColumns) {
   testing::TempDir directory;
-  const std::string path = directory.write(
-      "est.csv", std::string(kHeader) +
-                     "0,empty,1,0,0,1,2,3,1\n"
-                     "0.5,WAM2,0.1,0.8,0.1,1,2,5,0.995\n"
-                     "1,both,0,0,1,1,2,3,1\n");
+  const std::string path = directory.write("est.csv", std::string(kHeader) +
+                                                          "0,empty,1,0,0,1,2,3,1\n"
+                                                          "0.5,WAM2,0.1,0.8,0.1,1,2,5,0.995\n"
+                                                          "1,both,0,0,1,1,2,3,1\n");
   SignalTable table = make_run_signal_table(small_trace());
   add_estimate_signals(path, &table);
   const ModeColumn& map_mode = table.mode("map_mode");
@@ -134,34 +145,40 @@ TEST(EstimateSignals, AddsTheEstimateColumns) {
 
 TEST(EstimateSignals, RejectsTimesThatDifferFromTheTrace) {
   testing::TempDir directory;
-  const std::string path = directory.write(
-      "est.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n0.6,empty,1,0,0,1,2,3,1\n"
-                                        "1,empty,1,0,0,1,2,3,1\n");
-  EXPECT_EQ(error_for(path), path + ":3: field 'time': time 0.6 differs from the trace's 0.5 at "
-                                    "sample 1; estimates must come from this trace");
+  const std::string path =
+      directory.write("est.csv", std::string(kHeader) +
+                                     "0,empty,1,0,0,1,2,3,1\n0.6,empty,1,0,0,1,2,3,1\n"
+                                     "1,empty,1,0,0,1,2,3,1\n");
+  EXPECT_EQ(error_for(path), path +
+                                 ":3: field 'time': time 0.6 differs from the trace's 0.5 at "
+                                 "sample 1; estimates must come from this trace");
 }
 
 TEST(EstimateSignals, RejectsAnotherLength) {
   testing::TempDir directory;
   const std::string path =
       directory.write("est.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n");
-  EXPECT_EQ(error_for(path), path + ":2: has 1 samples but the trace has 3; estimates must come "
-                                    "from this trace");
+  EXPECT_EQ(error_for(path), path +
+                                 ":2: has 1 samples but the trace has 3; estimates must come "
+                                 "from this trace");
 }
 
 TEST(EstimateSignals, RejectsUnknownModesMissingColumnsAndNonFiniteNumbers) {
   testing::TempDir directory;
-  const std::string unknown_mode = directory.write(
-      "mode.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n0.5,WAM1,1,0,0,1,2,3,1\n"
-                                         "1,empty,1,0,0,1,2,3,1\n");
+  const std::string unknown_mode =
+      directory.write("mode.csv", std::string(kHeader) +
+                                      "0,empty,1,0,0,1,2,3,1\n0.5,WAM1,1,0,0,1,2,3,1\n"
+                                      "1,empty,1,0,0,1,2,3,1\n");
   EXPECT_EQ(error_for(unknown_mode),
-            unknown_mode + ":3: field 'map_mode': unknown mode 'WAM1'; expected one of empty, "
-                           "WAM2, both");
+            unknown_mode +
+                ":3: field 'map_mode': unknown mode 'WAM1'; expected one of empty, "
+                "WAM2, both");
   const std::string no_map = directory.write("no_map.csv", "time,p_empty\n0,1\n0.5,1\n1,1\n");
   EXPECT_EQ(error_for(no_map), no_map + ":1: field 'map_mode': missing column");
-  const std::string not_finite = directory.write(
-      "nan.csv", std::string(kHeader) + "0,empty,1,0,0,1,2,3,1\n0.5,empty,1,0,0,1,nan,3,1\n"
-                                        "1,empty,1,0,0,1,2,3,1\n");
+  const std::string not_finite =
+      directory.write("nan.csv", std::string(kHeader) +
+                                     "0,empty,1,0,0,1,2,3,1\n0.5,empty,1,0,0,1,nan,3,1\n"
+                                     "1,empty,1,0,0,1,2,3,1\n");
   EXPECT_NE(error_for(not_finite).find(not_finite + ":3:"), std::string::npos)
       << error_for(not_finite);
 }
@@ -175,6 +192,44 @@ TEST(EstimateSignals, KnowsWhichNamesOnlyEstimatesProvide) {
   EXPECT_FALSE(is_estimate_signal("mode"));
   EXPECT_FALSE(is_estimate_signal("tracking_error"));
   EXPECT_FALSE(is_estimate_signal("pos_x"));
+}
+
+// The recorded truth is the plant's state without encoder offset or noise, and the recorded
+// covariance is the estimator's: NEES from them grows ninefold when the encoders are three times
+// noisier than the model believes.
+TEST(NeesSignal, GrowsNinefoldWhenTheEncodersAreThreeTimesNoisierThanTheModelBelieves) {
+  const std::string config_dir = HANDOVER_CONFIG_DIR;
+  const TaskConfig tasks = TaskConfig::load(config_dir + "/task.yaml");
+  const EndpointPlant plant(EndpointPlantConfig::load(config_dir + "/plant_endpoint.yaml"));
+  EndpointPlantConfig quiet = plant.config();
+  quiet.effects.encoder_offset_sigma_m = 0.0;
+  quiet.noise = {0.0, 0.0};
+  const DiscreteModel model = discretise(PhaModel::load(config_dir + "/pha_model.yaml", 2.05));
+  auto run_on = [&](const EndpointPlantConfig& config) {
+    return run_online_trial(EndpointPlant(config), 0.1, tasks.task("transfer"), model,
+                            {2.05, 17, 0}, {});
+  };
+  const OnlineTrial exact = run_on(quiet);
+  const int true_z = exact.trace.extra_column("true_z"),
+            true_vx = exact.trace.extra_column("true_vx");
+  ASSERT_GE(true_z, 0);
+  for (size_t row = 0; row < exact.trace.samples.size(); row += 50) {
+    EXPECT_EQ(exact.trace.extra(row, true_z), exact.trace.samples[row].position_m.z());
+    EXPECT_EQ(exact.trace.extra(row, true_vx), exact.trace.samples[row].velocity_m_per_s.x());
+  }
+  EndpointPlantConfig model_noise = plant.config(), noisy = plant.config();
+  model_noise.noise = {0.006, 0.02};  // configs/pha_model.yaml's observation noise
+  noisy.noise = {0.018, 0.06};
+  auto mean_nees = [&](const EndpointPlantConfig& config) {
+    const auto table = make_run_signal_table(run_on(config).trace);
+    const std::vector<double>& nees = table.numeric("nees");
+    double mean = 0.0;
+    for (double value : nees) mean += value / static_cast<double>(nees.size());
+    return mean;
+  };
+  const double believed = mean_nees(model_noise), three_times = mean_nees(noisy);
+  EXPECT_GT(three_times, 5.0 * believed);
+  EXPECT_LT(three_times, 12.0 * believed);
 }
 
 }  // namespace

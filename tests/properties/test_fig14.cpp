@@ -1,8 +1,7 @@
-#include "properties/fig14.hpp"
-
 #include <gtest/gtest.h>
 
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "properties/fig14.hpp"
 
 namespace handover {
 namespace {

@@ -1,9 +1,8 @@
-#include "properties/handover_campaign.hpp"
-
 #include <gtest/gtest.h>
 
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
+#include "properties/handover_campaign.hpp"
 #include "support/input_error.hpp"
 #include "support/temp_dir.hpp"
 
@@ -16,12 +15,14 @@ const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
 // A small campaign whose only fault is a large one-sample encoder glitch in the carry phase.
 std::string campaign_text(const std::string& extra = "") {
-  return "name: glitch\nseed: 5\nplant_config: " + kConfigDir + "/plant_endpoint.yaml\ntask: " +
-         kConfigDir + "/task.yaml\nmodel: " + kConfigDir + "/pha_model.yaml\n" +
+  return "name: glitch\nseed: 5\nplant_config: " + kConfigDir +
+         "/plant_endpoint.yaml\ntask: " + kConfigDir + "/task.yaml\nmodel: " + kConfigDir +
+         "/pha_model.yaml\n" +
          "policy: estimate-driven\nscenarios: [transfer]\n"
          "parameters:\n  object_mass_kg: 2.05\n  fault.glitch_time_s: 40.0\n"
          "  fault.glitch_magnitude_m: {uniform: [0.3, 0.4], nominal: 0.0}\n"
-         "suites: [SUITE]\ntrials: 4\n" + extra;
+         "suites: [SUITE]\ntrials: 4\n" +
+         extra;
 }
 
 // WAM2 carrying 2.05 kg sags about 4 cm below its set point; 10 cm is far from nominal.
@@ -40,7 +41,8 @@ TEST(HandoverCampaign, TrialsAreReproducibleFromTheirIndex) {
   const HandoverCampaign campaign(config_from(dir, campaign_text()));
   EXPECT_EQ(campaign.draw_parameters(2), campaign.draw_parameters(2));
   EXPECT_NE(campaign.draw_parameters(2), campaign.draw_parameters(3));
-  const auto a = campaign.run(2, campaign.draw_parameters(2)), b = campaign.run(2, campaign.draw_parameters(2));
+  const auto a = campaign.run(2, campaign.draw_parameters(2)),
+             b = campaign.run(2, campaign.draw_parameters(2));
   EXPECT_EQ(a.outcome.verdicts, b.outcome.verdicts);
   EXPECT_EQ(a.outcome.details.dump(), b.outcome.details.dump());
 }
@@ -48,8 +50,9 @@ TEST(HandoverCampaign, TrialsAreReproducibleFromTheirIndex) {
 TEST(HandoverCampaign, ALargeGlitchFailsAndShrinksToASmallerOne) {
   testing::TempDir dir;
   const HandoverCampaign campaign(config_from(dir, campaign_text()));
-  const HandoverTrial nominal = campaign.run(0, {{"object_mass_kg", 2.05}, {"fault.glitch_time_s", 40.0},
-                                                 {"fault.glitch_magnitude_m", 0.0}});
+  const HandoverTrial nominal = campaign.run(
+      0,
+      {{"object_mass_kg", 2.05}, {"fault.glitch_time_s", 40.0}, {"fault.glitch_magnitude_m", 0.0}});
   EXPECT_TRUE(nominal.outcome.verdicts.at("z.z_near_setpoint"));
   std::vector<TrialRecord> records;
   for (uint64_t i = 0; i < 4; ++i) records.push_back({i, campaign(i, ""), 0.0});
@@ -76,11 +79,13 @@ TEST(HandoverCampaign, TiedFailuresRankByDistanceFromNominal) {
     TrialOutcome outcome;
     outcome.verdicts = {{"task.safe", false}};
     outcome.details = {{"scenario", "transfer"},
-                       {"parameters", TrialParameters{{"object_mass_kg", 2.05}, {"fault.glitch_magnitude_m", glitch_m}}},
+                       {"parameters", TrialParameters{{"object_mass_kg", 2.05},
+                                                      {"fault.glitch_magnitude_m", glitch_m}}},
                        {"robustness", nlohmann::json::object()}};
     return TrialRecord{index, outcome, 0.0};
   };
-  const auto found = worst_counterexample(campaign, {failing(0, 0.4), failing(1, 0.31), failing(2, 0.35)}, false);
+  const auto found =
+      worst_counterexample(campaign, {failing(0, 0.4), failing(1, 0.31), failing(2, 0.35)}, false);
   ASSERT_TRUE(found.has_value());
   EXPECT_EQ(found->trial, 1u);
   EXPECT_FALSE(found->robustness.has_value());
@@ -105,7 +110,8 @@ TEST(HandoverCampaign, FalsificationFindsTheLargestGlitch) {
 
 TEST(HandoverCampaign, RejectsBadCampaignFiles) {
   testing::TempDir dir;
-  EXPECT_THROW(config_from(dir, campaign_text("target_half_width: 0.1\n")), InputError);  // two sizes
+  EXPECT_THROW(config_from(dir, campaign_text("target_half_width: 0.1\n")),
+               InputError);  // two sizes
   EXPECT_THROW(config_from(dir, campaign_text() + "parameters2: {}\n"), InputError);
   std::string unknown = campaign_text();
   unknown.replace(unknown.find("fault.glitch_time_s"), 19, "fault.glitch_when_s");
@@ -113,7 +119,8 @@ TEST(HandoverCampaign, RejectsBadCampaignFiles) {
     config_from(dir, unknown);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown parameter 'fault.glitch_when_s'; known: object_mass_kg"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "unknown parameter 'fault.glitch_when_s'; known: object_mass_kg"),
               std::string::npos)
         << e.what();
   }
@@ -128,16 +135,22 @@ std::string with_parameter(const std::string& line) {
 
 TEST(HandoverCampaign, PlantParametersMustNameNumbersThePlantAccepts) {
   testing::TempDir dir;
-  const std::string unknown =
-      input_error_message([&] { config_from(dir, with_parameter("plant.unmodelled_effects.friction: 1.0")); });
-  EXPECT_NE(unknown.find("field 'parameters.plant.unmodelled_effects.friction': the endpoint plant rejects "
-                         "plant.unmodelled_effects.friction = 1: "),
-            std::string::npos) << unknown;
+  const std::string unknown = input_error_message(
+      [&] { config_from(dir, with_parameter("plant.unmodelled_effects.friction: 1.0")); });
+  EXPECT_NE(unknown.find(
+                "field 'parameters.plant.unmodelled_effects.friction': the endpoint plant rejects "
+                "plant.unmodelled_effects.friction = 1: "),
+            std::string::npos)
+      << unknown;
   EXPECT_NE(unknown.find("no number here to set; the numbers of this file: impedance.wam1_mass_kg"),
-            std::string::npos) << unknown;
-  const std::string negative = input_error_message(
-      [&] { config_from(dir, with_parameter("plant.unmodelled_effects.coulomb_friction_N: {uniform: [-1, 1]}")); });
-  EXPECT_NE(negative.find("rejects plant.unmodelled_effects.coulomb_friction_N = -1: "), std::string::npos)
+            std::string::npos)
+      << unknown;
+  const std::string negative = input_error_message([&] {
+    config_from(dir,
+                with_parameter("plant.unmodelled_effects.coulomb_friction_N: {uniform: [-1, 1]}"));
+  });
+  EXPECT_NE(negative.find("rejects plant.unmodelled_effects.coulomb_friction_N = -1: "),
+            std::string::npos)
       << negative;
   EXPECT_NE(negative.find("outside the allowed range [0, inf)"), std::string::npos) << negative;
 }
@@ -171,8 +184,8 @@ TEST(HandoverCampaign, TheNoiseLevelScalesTheEncoderNoise) {
 // fault.command_delay_s: the plant's grasp changes that much later, the recorded command not.
 TEST(HandoverCampaign, TheCommandDelayIsACampaignParameter) {
   testing::TempDir dir;
-  const HandoverCampaign campaign(
-      config_from(dir, with_parameter("fault.command_delay_s: {uniform: [0.2, 0.5], nominal: 0.0}")));
+  const HandoverCampaign campaign(config_from(
+      dir, with_parameter("fault.command_delay_s: {uniform: [0.2, 0.5], nominal: 0.0}")));
   TrialParameters p = campaign.draw_parameters(0);
   ASSERT_GE(p.at("fault.command_delay_s"), 0.2);
   auto first_change_s = [&](double delay_s) {
@@ -188,7 +201,8 @@ TEST(HandoverCampaign, TheCommandDelayIsACampaignParameter) {
 // The same campaign on the two-arm plant, with one of its own numbers drawn per trial.
 TEST(HandoverCampaign, RunsOnTheArmPlant) {
   testing::TempDir dir;
-  std::string text = with_parameter("plant_scale.effects.encoder_offset_sigma_rad: {uniform: [0.5, 1.5], nominal: 1.0}");
+  std::string text = with_parameter(
+      "plant_scale.effects.encoder_offset_sigma_rad: {uniform: [0.5, 1.5], nominal: 1.0}");
   text.replace(text.find("plant_config: "), 14, "plant: arm\nplant_config: ");
   text.replace(text.find("plant_endpoint.yaml"), 19, "plant_arm.yaml");
   text.replace(text.find("/task.yaml"), 10, "/task_arm.yaml");

@@ -1,13 +1,11 @@
-#include "properties/property_suite.hpp"
-
 #include <gtest/gtest.h>
-
-#include "support/input_error.hpp"
 
 #include <filesystem>
 #include <string>
 
 #include "core/error.hpp"
+#include "properties/property_suite.hpp"
+#include "support/input_error.hpp"
 
 namespace handover {
 namespace {
@@ -46,12 +44,12 @@ TEST(PropertySuite, LoadsTheShippedSuites) {
 }
 
 TEST(PropertySuite, LoadsNamesFormulasAndNeeds) {
-  const PropertySuite suite = PropertySuite::load_text(
-      suite_text("  - name: positive\n"
-                 "    formula: always[0,2] x > 0\n"
-                 "    description: x stays positive\n"
-                 "    needs: [true_mode, estimates]\n"),
-      "suite.yaml");
+  const PropertySuite suite =
+      PropertySuite::load_text(suite_text("  - name: positive\n"
+                                          "    formula: always[0,2] x > 0\n"
+                                          "    description: x stays positive\n"
+                                          "    needs: [true_mode, estimates]\n"),
+                               "suite.yaml");
   EXPECT_EQ(suite.name, "test");
   EXPECT_EQ(suite.description, "a suite for tests");
   ASSERT_EQ(suite.properties.size(), 1u);
@@ -163,13 +161,12 @@ TEST(PropertySuite, MissingSignalsAndNeedsMakeAPropertyNotApplicable) {
   }
   EXPECT_EQ(summary.results[0].reason_not_applicable,
             "signal 'map_mode' comes from estimates; no est.csv was given");
-  EXPECT_EQ(summary.results[2].reason_not_applicable,
-            "signal 'mode' is unknown at every sample");
+  EXPECT_EQ(summary.results[2].reason_not_applicable, "signal 'mode' is unknown at every sample");
   EXPECT_EQ(summary.results[3].reason_not_applicable,
             "needs the true mode at every sample; the trace does not have it");
   EXPECT_EQ(summary.results[4].verdict, Verdict::holds);
   EXPECT_EQ(summary.results[5].reason_not_applicable, "needs estimates; no est.csv was given");
-  EXPECT_FALSE(summary.any_failed());  // not applicable is no failure ...
+  EXPECT_FALSE(summary.any_failed());           // not applicable is no failure ...
   EXPECT_EQ(summary.count(Verdict::holds), 1);  // ... and no pass
 
   SignalTable partly_known({0.0, 1.0});

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "plants/arm/arm_model.hpp"
+#include "robot/arm_model.hpp"
 
 namespace handover::testing {
 
@@ -23,9 +23,9 @@ inline KDL::Frame to_kdl(const Eigen::Isometry3d& pose) {
                     KDL::Vector(p.x(), p.y(), p.z()));
 }
 
-// KDL's Frame::DH is the standard convention Rz(θ)·Tz(d)·Tx(a)·Rx(α) of WAM4.md; the joint adds
-// Rz(q) in front, so each segment's tip frame is link i's DH frame, where WAM4.md gives its
-// centre of mass and its inertia about it (KDL's RigidBodyInertia takes the same).
+// KDL's Frame::DH is the standard convention Rz(θ)·Tz(d)·Tx(a)·Rx(α) of docs/wam4.md; the joint
+// adds Rz(q) in front, so each segment's tip frame is link i's DH frame, where docs/wam4.md gives
+// its centre of mass and its inertia about it (KDL's RigidBodyInertia takes the same).
 inline KDL::Frame dh_frame(const DhRow& row) {
   return KDL::Frame::DH(row.a_m, row.alpha_rad, row.d_m, 0.0);
 }

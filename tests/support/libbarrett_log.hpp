@@ -8,8 +8,8 @@
 
 #include "core/task.hpp"
 #include "core/trace.hpp"
-#include "plants/arm/arm_model.hpp"
-#include "plants/arm/reachability.hpp"
+#include "robot/arm_model.hpp"
+#include "robot/reachability.hpp"
 
 namespace handover::testing {
 
@@ -28,11 +28,13 @@ inline void write_libbarrett_log(const Trace& trace, const Task& task, const Arm
     const PositionJacobian J = arm.position_jacobian(*q);
     Eigen::Matrix3d J124;
     J124 << J.col(0), J.col(1), J.col(3);
-    const Eigen::Vector3d rates = J124.partialPivLu().solve(s.velocity_m_per_s - J.col(2) * setpoint.q3_rate_rad_per_s);
+    const Eigen::Vector3d rates =
+        J124.partialPivLu().solve(s.velocity_m_per_s - J.col(2) * setpoint.q3_rate_rad_per_s);
     const JointVector joint_rates(rates[0], rates[1], setpoint.q3_rate_rad_per_s, rates[2]);
     const JointTorques torques = arm.gravity_torques(*q);
     const Eigen::Vector3d tool = world_to_base * arm.tool_position_m(*q);
-    const Eigen::Quaterniond orientation(world_to_base.rotation() * arm.tool_orientation(*q).toRotationMatrix());
+    const Eigen::Quaterniond orientation(world_to_base.rotation() *
+                                         arm.tool_orientation(*q).toRotationMatrix());
     out << clock_start_s + s.time_s;
     for (const JointVector* v : {&*q, &joint_rates, &torques})
       for (int j = 0; j < 4; ++j) out << ',' << (*v)[j];

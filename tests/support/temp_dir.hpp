@@ -1,11 +1,11 @@
 #pragma once
 // A fresh directory per test, removed afterwards, for files the test writes and reads.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace handover::testing {
 

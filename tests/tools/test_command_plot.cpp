@@ -24,9 +24,7 @@ struct PixelSize {
   bool operator==(const PixelSize&) const = default;
 };
 
-void PrintTo(const PixelSize& size, std::ostream* out) {
-  *out << size.width << "x" << size.height;
-}
+void PrintTo(const PixelSize& size, std::ostream* out) { *out << size.width << "x" << size.height; }
 
 // Width and height from the PNG's IHDR chunk, which always comes first.
 std::optional<PixelSize> png_size(const std::string& path) {
@@ -108,8 +106,8 @@ class PlotCommand : public ::testing::Test {
 };
 
 TEST_F(PlotCommand, DrawsARunWithItsEstimates) {
-  const ProcessResult result = plot({kData + "/trace.csv", kData + "/estimates.csv", "-o",
-                                     output_, "--title", "transfer, 2.05 kg"});
+  const ProcessResult result = plot({kData + "/trace.csv", kData + "/estimates.csv", "-o", output_,
+                                     "--title", "transfer, 2.05 kg"});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1200, 1200}));
 }
@@ -157,8 +155,8 @@ TEST_F(PlotCommand, NamesTheLineOfAnUnknownCommand) {
   std::getline(in, header);
   std::getline(in, row);
   const size_t comma = row.rfind(',');
-  const std::string bad_row = row.substr(0, row.rfind(',', comma - 1)) + ",WAM3-OPEN" +
-                              row.substr(comma);
+  const std::string bad_row =
+      row.substr(0, row.rfind(',', comma - 1)) + ",WAM3-OPEN" + row.substr(comma);
   const std::string trace = directory_.write("bad.csv", header + "\n" + bad_row + "\n");
   expect_failure(plot({trace, "-o", output_}), {trace + ":2", "'command'", "WAM3-OPEN"});
 }
@@ -175,8 +173,7 @@ TEST_F(PlotCommand, NamesTheMissingFieldOfAFig14Cell) {
 
 TEST_F(PlotCommand, RejectsACampaignWithoutSummary) {
   fs::create_directory(directory_.file("campaign"));
-  expect_failure(plot({"campaign", directory_.file("campaign"), "-o", output_}),
-                 {"summary.json"});
+  expect_failure(plot({"campaign", directory_.file("campaign"), "-o", output_}), {"summary.json"});
 }
 
 TEST_F(PlotCommand, NamesTheLineOfAMalformedTrialRecord) {
@@ -188,8 +185,7 @@ TEST_F(PlotCommand, NamesTheLineOfAMalformedTrialRecord) {
 }
 
 TEST_F(PlotCommand, RejectsMixedInputsAndANonPngOutput) {
-  expect_failure(plot({kData + "/trace.csv", kData + "/fig14.json", "-o", output_}),
-                 {"not both"});
+  expect_failure(plot({kData + "/trace.csv", kData + "/fig14.json", "-o", output_}), {"not both"});
   expect_failure(plot({kData + "/trace.csv", "-o", directory_.file("out.jpg")}), {".png"});
 }
 
@@ -218,8 +214,9 @@ TEST_F(PlotCommand, CompareDrawsBothTracesTheirDifferenceAndTheLag) {
 TEST_F(PlotCommand, CompareRejectsANonPngPlotBeforeComparing) {
   const std::string report = directory_.file("report.json");
   output_ = directory_.file("cmp.jpg");
-  expect_failure(compare({kData + "/trace.csv", kData + "/trace.csv", "-o", report, "--plot", output_}),
-                 {"cmp.jpg", ".png"});
+  expect_failure(
+      compare({kData + "/trace.csv", kData + "/trace.csv", "-o", report, "--plot", output_}),
+      {"cmp.jpg", ".png"});
   EXPECT_FALSE(fs::exists(report));
 }
 

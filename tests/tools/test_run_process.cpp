@@ -1,8 +1,8 @@
-#include "tools/run_process.hpp"
-
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+
+#include "tools/run_process.hpp"
 
 namespace handover::cli {
 namespace {

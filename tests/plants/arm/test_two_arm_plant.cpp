@@ -208,8 +208,8 @@ TEST_P(ShippedArmTask, FullRunStaysInsideLimitsAndTracks) {
     }
   }
   EXPECT_LT(worst_tracking_m, 0.07);
-  // In "stuck" WAM1 keeps its grip and WAM2's 10 cm pull-away (38–46 s, MODEL.md step 6) is a
-  // tug of war: K_P2 pulls through the grasp springs with up to 22 N along +x on WAM1's hand,
+  // In "stuck" WAM1 keeps its grip and WAM2's 10 cm pull-away (38–46 s, docs/model.md, the task) is
+  // a tug of war: K_P2 pulls through the grasp springs with up to 22 N along +x on WAM1's hand,
   // 0.33 m above WAM1's J2 axis, adding 7 N·m to the 13 N·m J2 already spends holding its arm
   // and half the object: more than its 20 N·m. J2 saturates from about 43 s and WAM1 is dragged
   // 6 cm off its set point; when WAM2 lets go (about 47 s), WAM1, still out there, takes the
@@ -241,8 +241,8 @@ TEST_P(ShippedArmTask, FullRunStaysInsideLimitsAndTracks) {
   // (within 25 %: the dragged arm's own weight also leans further out).
   const TwoArmSnapshot& before = result.truth[380];  // 38 s, as the pull begins
   const TwoArmSnapshot& last = result.truth[saturated.front() - 1];
-  const double moment_N_m = (last.internal_force_N - before.internal_force_N) *
-                            last.tool_position_m[0].z();
+  const double moment_N_m =
+      (last.internal_force_N - before.internal_force_N) * last.tool_position_m[0].z();
   EXPECT_NEAR(before.torques_N_m[0](1) - last.torques_N_m[0](1), moment_N_m, 0.25 * moment_N_m);
   std::printf("WAM1's J2 saturated from %.1f s to %.1f s; internal force %.1f N at the onset\n",
               result.time_s[saturated.front()], result.time_s[saturated.back()],

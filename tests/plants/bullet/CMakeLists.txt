@@ -4,9 +4,9 @@ handover_test(test_plants_bullet
 # A 12 s run with the estimator in the loop, written as a frames file.
 handover_test(test_plants_bullet_frames
   SOURCES test_bullet_frames.cpp
-  LIBRARIES handover::plants handover::properties nlohmann_json::nlohmann_json)
+  LIBRARIES handover::simulation nlohmann_json::nlohmann_json)
 # Whole 60 s runs of each scenario: minutes, not seconds.
 handover_test(test_plants_bullet_runs
   SOURCES test_bullet_plant.cpp test_bullet_transfer_rate.cpp
-  LIBRARIES handover::plants handover::properties TBB::tbb
+  LIBRARIES handover::simulation handover::campaign TBB::tbb
   LABEL slow)

@@ -2,15 +2,14 @@
 // one frame per trace sample, at its time, with its true mode and command; the object's box
 // where the trace's object columns put it; each arm's chain ending at the tool position of the
 // arm model's forward kinematics; and an open hand's pads either side of its grasp point.
-#include "plants/bullet/bullet_frames.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "plants/arm/arm_model.hpp"
-#include "properties/online_trial.hpp"
+#include "plants/bullet/bullet_frames.hpp"
+#include "robot/arm_model.hpp"
+#include "simulation/online_trial.hpp"
 #include "support/temp_dir.hpp"
 
 namespace handover {

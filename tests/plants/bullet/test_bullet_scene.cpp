@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "plants/arm/arm_model.hpp"
 #include "plants/arm/two_arm_plant_config.hpp"
 #include "plants/bullet/bullet_plant_config.hpp"
+#include "robot/arm_model.hpp"
 
 namespace handover {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <cstdio>
 
+#include "campaign/statistics.hpp"
 #include "plants/bullet/bullet_plant.hpp"
-#include "properties/statistics.hpp"
 
 namespace handover {
 namespace {

@@ -1,12 +1,11 @@
-#include "plants/endpoint/endpoint_plant.hpp"
-#include "core/text_file.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.hpp"
+#include "plants/endpoint/endpoint_plant.hpp"
 #include "support/temp_dir.hpp"
 
 namespace handover {
@@ -43,7 +42,8 @@ double underdamped(double m, double d, double k, double x_eq, double x0, double 
   const double omega = std::sqrt(k / m), zeta = d / (2.0 * std::sqrt(k * m));
   const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
   const double a = x0 - x_eq, b = zeta * omega * a / omega_d;
-  return x_eq + std::exp(-zeta * omega * t) * (a * std::cos(omega_d * t) + b * std::sin(omega_d * t));
+  return x_eq +
+         std::exp(-zeta * omega * t) * (a * std::cos(omega_d * t) + b * std::sin(omega_d * t));
 }
 
 struct ModeCase {
@@ -62,8 +62,10 @@ TEST_P(EndpointClosedForm, CvodeMatchesTheLinearOdeSolution) {
   const Trace trace = simulate(plant, task, {object_mass, 1, 0}, 0.1);
   const ImpedanceParameters& p = plant.config().impedance;
   const Eigen::Vector3d xd1 = task.wam1.sample(0).position_m, xd2 = task.wam2.sample(0).position_m;
-  const Eigen::Vector3d start = plant.equilibrium(c.from, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
-  const Eigen::Vector3d end = plant.equilibrium(c.to, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d start =
+      plant.equilibrium(c.from, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d end =
+      plant.equilibrium(c.to, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
   const double scale = (end - start).norm();
   ASSERT_GT(scale, 1e-3);
   double mass = p.wam2_mass_kg + (c.to != GraspMode::empty ? object_mass : 0.0) +
@@ -76,8 +78,8 @@ TEST_P(EndpointClosedForm, CvodeMatchesTheLinearOdeSolution) {
         k += p.wam1_stiffness_N_per_m[i];
         d += p.wam1_damping_N_s_per_m[i];
       }
-      worst = std::max(worst, std::abs(s.position_m[i] -
-                                       underdamped(mass, d, k, end[i], start[i], s.time_s)));
+      worst = std::max(
+          worst, std::abs(s.position_m[i] - underdamped(mass, d, k, end[i], start[i], s.time_s)));
     }
   EXPECT_LE(worst / scale, 1e-8);
 }
@@ -182,7 +184,7 @@ TEST_F(ShippedTask, SameSeedGivesByteIdenticalTraceRegardlessOfOtherTrials) {
 }
 
 TEST_F(ShippedTask, SteadyStateErrorsAreAFewMillimetresToCentimetres) {
-  // MODEL.md: bias force, friction and encoder offset give errors of a few cm at most.
+  // docs/model.md: bias force, friction and encoder offset give errors of a few cm at most.
   const Trace trace = simulate(plant, task_config.task("transfer"), {2.05, 9, 0}, 0.1);
   for (const TraceSample& s : trace.samples)
     EXPECT_LT((s.position_m - s.setpoint2_m).norm(), 0.08) << s.time_s;

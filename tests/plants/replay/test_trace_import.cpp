@@ -1,5 +1,3 @@
-#include "plants/replay/trace_import.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/replay/trace_import.hpp"
 #include "support/libbarrett_log.hpp"
 #include "support/temp_dir.hpp"
 
@@ -42,8 +41,8 @@ std::string logged_csv(const Trace& trace) {
     for (const char* axis : {"X", "Y", "Z"}) text += std::string(",") + prefix + axis;
   text += '\n';
   for (const TraceSample& s : trace.samples) {
-    text += std::string(to_string(*s.mode)) + "," + format_number(1000.0 * s.time_s + 250000.0) + "," +
-            (s.command ? std::string(to_string(*s.command)) : "");
+    text += std::string(to_string(*s.mode)) + "," + format_number(1000.0 * s.time_s + 250000.0) +
+            "," + (s.command ? std::string(to_string(*s.command)) : "");
     for (const Vec3* v : {&s.position_m, &s.velocity_m_per_s, &s.setpoint1_m, &s.setpoint2_m})
       for (int i = 0; i < 3; ++i) text += "," + format_number(1000.0 * (*v)[i]);
     text += '\n';
@@ -87,19 +86,22 @@ void expect_same(const Trace& a, const Trace& b, double tolerance) {
 TEST(TraceImport, RenamedAndScaledColumnsGiveBackTheOriginal) {
   testing::TempDir dir;
   const std::string source = dir.write("logged.csv", logged_csv(original()));
-  const ImportMapping mapping = ImportMapping::read(ConfigMap::load_text(kLoggedMapping, "map.yaml"));
+  const ImportMapping mapping =
+      ImportMapping::read(ConfigMap::load_text(kLoggedMapping, "map.yaml"));
   expect_same(import_trace(mapping, source), original(), 1e-6);
 }
 
 TEST(TraceImport, ResamplesAndDifferencesPositionsWithoutVelocities) {
   testing::TempDir dir;
-  const std::string source = dir.write("raw.csv", "3,0\n3.05,0.005\n3.1,0.01\n3.15,0.015\n3.2,0.02\n");
-  const ImportMapping mapping = ImportMapping::read(ConfigMap::load_text(
-      "source: {header: false}\ntime: {column: 1}\nresample_period_s: 0.1\n"
-      "columns: {pos_x: {column: 2}, pos_y: {column: 2, scale: 2}, pos_z: {column: 2, offset: 0.4},\n"
-      "  xd1_x: {column: 2}, xd1_y: {column: 2}, xd1_z: {column: 2},\n"
-      "  xd2_x: {column: 2}, xd2_y: {column: 2}, xd2_z: {column: 2}}\n",
-      "map.yaml"));
+  const std::string source =
+      dir.write("raw.csv", "3,0\n3.05,0.005\n3.1,0.01\n3.15,0.015\n3.2,0.02\n");
+  const ImportMapping mapping = ImportMapping::read(
+      ConfigMap::load_text("source: {header: false}\ntime: {column: 1}\nresample_period_s: 0.1\n"
+                           "columns: {pos_x: {column: 2}, pos_y: {column: 2, scale: 2}, pos_z: "
+                           "{column: 2, offset: 0.4},\n"
+                           "  xd1_x: {column: 2}, xd1_y: {column: 2}, xd1_z: {column: 2},\n"
+                           "  xd2_x: {column: 2}, xd2_y: {column: 2}, xd2_z: {column: 2}}\n",
+                           "map.yaml"));
   const Trace trace = import_trace(mapping, source);
   ASSERT_EQ(trace.samples.size(), 3u);
   EXPECT_NEAR(trace.samples[1].time_s, 0.1, 1e-12);
@@ -111,47 +113,63 @@ TEST(TraceImport, ResamplesAndDifferencesPositionsWithoutVelocities) {
 }
 
 // The error a mapping gives, as "file:line:field".
-std::string mapping_error(const std::string& yaml, const std::string& source_text = "1,2,3\n2,3,4\n") {
+std::string mapping_error(const std::string& yaml,
+                          const std::string& source_text = "1,2,3\n2,3,4\n") {
   testing::TempDir dir;
   const std::string source = dir.write("raw.csv", source_text);
   try {
     const ImportMapping mapping = ImportMapping::read(ConfigMap::load_text(yaml, "map.yaml"));
     import_trace(mapping, source);
   } catch (const InputError& e) {
-    return std::filesystem::path(e.file()).filename().string() + ":" + std::to_string(e.line()) + ":" +
-           e.field();
+    return std::filesystem::path(e.file()).filename().string() + ":" + std::to_string(e.line()) +
+           ":" + e.field();
   }
   return "no error";
 }
 
 TEST(TraceImport, BadMappingsNameFileLineAndField) {
   const std::string head = "source: {header: false}\ntime: {column: 1}\n";
-  const std::string xd = "  xd1_x: {column: 1}\n  xd1_y: {column: 1}\n  xd1_z: {column: 1}\n"
-                         "  xd2_x: {column: 1}\n  xd2_y: {column: 1}\n  xd2_z: {column: 1}\n";
+  const std::string xd =
+      "  xd1_x: {column: 1}\n  xd1_y: {column: 1}\n  xd1_z: {column: 1}\n"
+      "  xd2_x: {column: 1}\n  xd2_y: {column: 1}\n  xd2_z: {column: 1}\n";
   EXPECT_EQ(mapping_error(head + "columns:\n  pos_q: {column: 2}\n"), "map.yaml:4:columns.pos_q");
   EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2}\n"), "map.yaml:4:columns.pos_x");
-  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 9}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" + xd),
-            "map.yaml:4:columns.pos_x.column");
-  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: x}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" + xd),
-            "map.yaml:4:columns.pos_x.column");
-  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2, scale: 0}\n"), "map.yaml:4:columns.pos_x.scale");
-  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2, unit: mm}\n"), "map.yaml:4:columns.pos_x.unit");
-  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n"),
-            "map.yaml:0:columns.xd1_x");  // no set points and no task
-  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" +
-                          "joint_angles: {columns: [1, 2, 3, 1], arm: a.yaml}\n"),
-            "map.yaml:7:joint_angles.columns");
+  EXPECT_EQ(
+      mapping_error(head +
+                    "columns:\n  pos_x: {column: 9}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" +
+                    xd),
+      "map.yaml:4:columns.pos_x.column");
+  EXPECT_EQ(
+      mapping_error(head +
+                    "columns:\n  pos_x: {column: x}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" +
+                    xd),
+      "map.yaml:4:columns.pos_x.column");
+  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2, scale: 0}\n"),
+            "map.yaml:4:columns.pos_x.scale");
+  EXPECT_EQ(mapping_error(head + "columns:\n  pos_x: {column: 2, unit: mm}\n"),
+            "map.yaml:4:columns.pos_x.unit");
+  EXPECT_EQ(
+      mapping_error(head +
+                    "columns:\n  pos_x: {column: 2}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n"),
+      "map.yaml:0:columns.xd1_x");  // no set points and no task
+  EXPECT_EQ(
+      mapping_error(head +
+                    "columns:\n  pos_x: {column: 2}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" +
+                    "joint_angles: {columns: [1, 2, 3, 1], arm: a.yaml}\n"),
+      "map.yaml:7:joint_angles.columns");
   EXPECT_EQ(mapping_error(head + "joint_angles: {columns: [1, 2, 3], arm: a.yaml}\n"),
             "map.yaml:3:joint_angles.columns");
   // The source's own errors name the source.
-  const std::string full = head + "columns:\n  pos_x: {column: 2}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" + xd;
+  const std::string full =
+      head + "columns:\n  pos_x: {column: 2}\n  pos_y: {column: 2}\n  pos_z: {column: 2}\n" + xd;
   EXPECT_EQ(mapping_error(full, "1,2,3\n2,x,4\n"), "raw.csv:2:column 2");
   EXPECT_EQ(mapping_error(full, "1,2,3\n0.5,3,4\n"), "raw.csv:2:time");  // time goes back
 }
 
 Trace simulated_transfer(const Task& task) {
   const EndpointPlant plant(EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml"));
-  return simulate(plant, task, {2.05, 3, 0}, 0.1);  // seed 3: another trial than the README's seed 7
+  return simulate(plant, task, {2.05, 3, 0},
+                  0.1);  // seed 3: another trial than the README's seed 7
 }
 
 // docs/examples/wam4_log.csv is this run written as WAM2's libbarrett log; set

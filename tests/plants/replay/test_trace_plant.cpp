@@ -1,8 +1,7 @@
-#include "plants/replay/trace_plant.hpp"
-
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "plants/replay/trace_plant.hpp"
 
 namespace handover {
 namespace {

@@ -1,7 +1,6 @@
-#include "plants/wam_driver/wam_driver_config.hpp"
-
 #include <gtest/gtest.h>
 
+#include "plants/wam_driver/wam_driver_config.hpp"
 #include "support/input_error.hpp"
 
 namespace handover {

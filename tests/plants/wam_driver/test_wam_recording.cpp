@@ -1,14 +1,13 @@
 // The libbarrett-free part of the real WAM driver: a reading as a trace sample, the hand
 // commands due as the driver advances, the recorder its 500 Hz loop fills, the task handoff.
-#include "plants/wam_driver/wam_recording.hpp"
-
 #include <gtest/gtest.h>
 
 #include <thread>
 
-#include "plants/arm/impedance_controller.hpp"
-#include "plants/arm/reachability.hpp"
 #include "plants/wam_driver/task_handoff.hpp"
+#include "plants/wam_driver/wam_recording.hpp"
+#include "robot/impedance_controller.hpp"
+#include "robot/reachability.hpp"
 
 namespace handover {
 namespace {
@@ -36,7 +35,8 @@ TEST(Wam2Sample, IsTheEndpointOfTheReadingWithTheTasksSetPointsAndCommand) {
   const double h = 1e-6;
   const Eigen::Vector3d difference =
       (wam2.tool_position_m(reading.joint_angles_rad + h * reading.joint_rates_rad_per_s) -
-       wam2.tool_position_m(reading.joint_angles_rad - h * reading.joint_rates_rad_per_s)) / (2 * h);
+       wam2.tool_position_m(reading.joint_angles_rad - h * reading.joint_rates_rad_per_s)) /
+      (2 * h);
   EXPECT_LT((s.velocity_m_per_s - difference).norm(), 1e-8);
   EXPECT_EQ(s.setpoint1_m, task.wam1.sample(t).position_m);
   EXPECT_EQ(s.setpoint2_m, task.wam2.sample(t).position_m);
@@ -123,14 +123,16 @@ TEST(TaskHandoff, TheLoopTakesTheNewestPublishedPlanAtItsNextTick) {
 
 // The driver's tick is the simulated arm's controller: on the set point and at rest it only
 // compensates gravity, with the controller model's masses.
-TEST(ControlTick, OnTheSetPointAtRestItOnlyCompensatesGravity) {
+TEST(ArmController, OnTheSetPointAtRestItOnlyCompensatesGravity) {
   const ArmModel wam2(load_wam4_parameters(kConfigDir + "/arm_wam2.yaml"));
   const Task& task = transfer();
   const double t = 12.3;
   const SetPoint s = task.wam2.sample(t);
   ASSERT_EQ(s.velocity_m_per_s, Eigen::Vector3d::Zero()) << "pick a time WAM2 is still";
-  const JointVector q = initial_joint_angles(wam2, s.position_m, s.q3_rad, ReachabilityOptions{}.seed_rad);
-  const JointTorques torques = control_tick(wam2, task.wam2, ImpedanceGains{}, q, JointVector::Zero(), t);
+  const JointVector q =
+      initial_joint_angles(wam2, s.position_m, s.q3_rad, ReachabilityOptions{}.seed_rad);
+  const ArmController controller(load_wam4_parameters(kConfigDir + "/arm_wam2.yaml"), {});
+  const JointTorques torques = controller.tick(task.wam2, q, JointVector::Zero(), t);
   EXPECT_LT((torques - wam2.gravity_torques(q)).norm(), 1e-6);
 }
 

@@ -1,5 +1,5 @@
 # WAM2's grasp-mode model: the probabilistic hybrid automaton of the paper's Sec. 4
-# (eqs. 4-6 with the MODEL.md errata, Table 1), as the estimator believes it.
+# (eqs. 4-6 with the docs/model.md errata, Table 1), as the estimator believes it.
 step_s: 0.1                 # the paper's estimator step
 command_window_steps: 10    # a hand command is issued over about 1 s
 modes: [empty, WAM2, both]

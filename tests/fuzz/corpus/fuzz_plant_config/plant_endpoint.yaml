@@ -1,4 +1,4 @@
-# The endpoint plant: WAM2's endpoint under eqs. 4-6 (MODEL.md defaults), integrated with CVODE,
+# The endpoint plant: WAM2's endpoint under eqs. 4-6 (docs/model.md defaults), integrated with CVODE,
 # with the unmodelled effects that make the paper's steady-state errors of a few centimetres.
 impedance:
   wam1_mass_kg: 3.0                        # m1, effective endpoint mass

@@ -1,4 +1,4 @@
-# The hand-over task of the paper's Sec. 5 (MODEL.md, "default timeline").
+# The hand-over task of the paper's Sec. 5 (docs/model.md, "default timeline").
 # World frame: z up, WAM1's base at the origin, WAM2's base 1.0 m along +x facing WAM1.
 # Positions in metres, times in seconds, q3 (elbow twist) in radians.
 duration_s: 60.0
@@ -37,7 +37,7 @@ outcomes:
   WAM1-OPEN:  {both: WAM2}
   WAM2-OPEN:  {WAM2: empty, both: empty}
 
-# Scenarios (MODEL.md): changes to the nominal outcomes and command times.
+# Scenarios (docs/model.md): changes to the nominal outcomes and command times.
 scenarios:
   transfer: {}
   missed:                          # WAM2's grasp misses; it carries on regardless

@@ -1,0 +1,372 @@
+#include "campaign/campaign_runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "campaign/progress_reporter.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace handover {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string format_number(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+std::string format_percent(double fraction) { return format_number(100.0 * fraction) + "%"; }
+
+void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
+  AtomicFile file(path.string());
+  file.stream() << value.dump(2) << '\n';
+  file.commit();
+}
+
+// Matches the directory to this campaign (writing campaign.json for a new one), removes any
+// summary of an earlier run so none is mistaken for this run's, and returns the trials an
+// earlier run of the same campaign finished.
+std::vector<TrialRecord> prepare_output_directory(const CampaignOptions& options) {
+  const fs::path directory(options.output_directory);
+  fs::create_directories(directory);
+  const fs::path campaign_path = directory / "campaign.json";
+  const fs::path trials_path = directory / "trials.jsonl";
+  fs::remove(directory / "summary.json");
+  fs::remove(directory / "timing.json");
+
+  if (fs::exists(campaign_path)) {
+    std::ifstream file(campaign_path);
+    const nlohmann::json campaign = nlohmann::json::parse(file, nullptr, false);
+    if (!campaign.is_object() || !campaign.contains("fingerprint") ||
+        !campaign["fingerprint"].is_string()) {
+      throw InputError(campaign_path.string(), 0, "fingerprint", "missing or not a string");
+    }
+    const auto found = campaign["fingerprint"].get<std::string>();
+    if (found != options.fingerprint) {
+      throw InputError(campaign_path.string(), 0, "fingerprint",
+                       "this directory holds campaign '" + found + "', not '" +
+                           options.fingerprint +
+                           "'; refusing to resume a different campaign (choose another output "
+                           "directory or delete this one)");
+    }
+  } else if (fs::exists(trials_path)) {
+    throw InputError(trials_path.string(), 0, "",
+                     "no campaign.json beside it, so it cannot be matched to this campaign "
+                     "(choose another output directory or delete this one)");
+  } else {
+    write_json_atomically(campaign_path, {{"fingerprint", options.fingerprint}});
+  }
+  return fs::exists(trials_path) ? recover_trial_log(trials_path.string())
+                                 : std::vector<TrialRecord>{};
+}
+
+// Everything trials share while they run; every member is guarded by `mutex`.
+class CampaignState {
+ public:
+  CampaignState(const CampaignOptions& options, const fs::path& trials_path, uint64_t total,
+                std::vector<TrialRecord> resumed)
+      : log_(trials_path.string()) {
+    progress_.total = total;
+    for (TrialRecord& record : resumed) {
+      if (any_requirement_failed(record.outcome)) ++progress_.failures;
+      const uint64_t index = record.index;
+      records_.emplace(index, std::move(record));
+    }
+    progress_.done = records_.size();
+    if (options.show_progress) {
+      std::ostream& stream = options.progress_stream ? *options.progress_stream : std::cerr;
+      const bool terminal = options.progress_stream == nullptr && ::isatty(2);
+      reporter_ = std::make_unique<ProgressReporter>(stream, terminal, options.progress_interval_s);
+    }
+  }
+
+  bool finished(uint64_t index) const { return records_.count(index) > 0; }
+  const std::map<uint64_t, TrialRecord>& records() const { return records_; }
+  uint64_t resumed() const { return progress_.done - progress_.run_now; }
+
+  void start_clock() { start_ = Clock::now(); }
+
+  // Runs `indices` on `executor`, logging each trial as it finishes.
+  void run(TrialExecutor& executor, const std::vector<uint64_t>& indices) {
+    executor.run(indices, [this](TrialRecord record) { add(std::move(record)); });
+  }
+
+  void finish() {
+    if (reporter_) reporter_->finish(progress_);
+  }
+
+  CampaignTiming timing() const {
+    CampaignTiming timing;
+    timing.resumed_trials = resumed();
+    timing.trials_run = progress_.run_now;
+    timing.wall_time_s = seconds_since(start_);
+    if (timing.trials_run > 0) {
+      const double trials_run = static_cast<double>(timing.trials_run);
+      timing.trials_per_s = trials_run / timing.wall_time_s;
+      timing.mean_trial_time_s = total_trial_time_s_ / trials_run;
+      timing.max_trial_time_s = max_trial_time_s_;
+    }
+    return timing;
+  }
+
+ private:
+  void add(TrialRecord record) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    log_.append(record);
+    ++progress_.done;
+    ++progress_.run_now;
+    if (any_requirement_failed(record.outcome)) ++progress_.failures;
+    total_trial_time_s_ += record.duration_s;
+    max_trial_time_s_ = std::max(max_trial_time_s_, record.duration_s);
+    const uint64_t index = record.index;
+    records_.emplace(index, std::move(record));
+    if (reporter_) {
+      progress_.elapsed_s = seconds_since(start_);
+      reporter_->report(progress_);
+    }
+  }
+
+  std::mutex mutex_;
+  TrialLogWriter log_;
+  std::map<uint64_t, TrialRecord> records_;
+  CampaignProgress progress_;
+  std::unique_ptr<ProgressReporter> reporter_;
+  Clock::time_point start_ = Clock::now();
+  double total_trial_time_s_ = 0.0;
+  double max_trial_time_s_ = 0.0;
+};
+
+// Feeds the test the finished trials it has not seen yet, in index order, stopping at the
+// first gap: the decision then depends only on the trials' outcomes, never on thread timing.
+void advance_sequential_test(SequentialProbabilityRatioTest& test, const std::string& property,
+                             const std::map<uint64_t, TrialRecord>& records) {
+  while (test.decision() == SequentialDecision::continue_testing) {
+    const auto record = records.find(test.trials());
+    if (record == records.end()) return;
+    const auto verdict = record->second.outcome.verdicts.find(property);
+    if (verdict == record->second.outcome.verdicts.end()) {
+      throw std::runtime_error("trial " + std::to_string(record->first) +
+                               " reports no verdict for the sequential test's property '" +
+                               property + "'");
+    }
+    test.add(verdict->second);
+  }
+}
+
+// Up to `batch_size` unfinished indices from `next` on, below `budget`; advances `next`.
+std::vector<uint64_t> next_batch(const CampaignState& state, uint64_t& next, uint64_t budget,
+                                 uint64_t batch_size) {
+  std::vector<uint64_t> batch;
+  for (; next < budget && batch.size() < batch_size; ++next) {
+    if (!state.finished(next)) batch.push_back(next);
+  }
+  return batch;
+}
+
+std::vector<PropertyEstimate> estimate_properties(const std::map<uint64_t, TrialRecord>& records,
+                                                  uint64_t trials, double confidence) {
+  std::map<std::string, PropertyEstimate> estimates;
+  for (auto record = records.begin(); record != records.end() && record->first < trials; ++record) {
+    for (const auto& [property, held] : record->second.outcome.verdicts) {
+      PropertyEstimate& estimate = estimates[property];
+      estimate.property = property;
+      ++estimate.trials;
+      if (held) ++estimate.successes;
+    }
+  }
+  std::vector<PropertyEstimate> result;
+  for (auto& [property, estimate] : estimates) {
+    estimate.estimate = static_cast<double>(estimate.successes) / estimate.trials;
+    estimate.interval = clopper_pearson_interval(estimate.successes, estimate.trials, confidence);
+    result.push_back(estimate);
+  }
+  return result;
+}
+
+nlohmann::json timing_to_json(const CampaignTiming& timing) {
+  return {{"resumed_trials", timing.resumed_trials},
+          {"trials_run", timing.trials_run},
+          {"wall_time_s", timing.wall_time_s},
+          {"trials_per_s", timing.trials_per_s},
+          {"mean_trial_time_s", timing.mean_trial_time_s},
+          {"max_trial_time_s", timing.max_trial_time_s}};
+}
+
+}  // namespace
+
+CampaignPlan plan_campaign(const CampaignOptions& options) {
+  if (options.fingerprint.empty()) {
+    throw std::invalid_argument("a campaign needs a fingerprint to guard its resume");
+  }
+  if (options.output_directory.empty()) {
+    throw std::invalid_argument("a campaign needs an output directory");
+  }
+  if (options.threads < 0) throw std::invalid_argument("threads must be 0 (automatic) or more");
+  if (!(options.confidence > 0.0 && options.confidence < 1.0)) {
+    throw std::invalid_argument("confidence must lie in (0, 1)");
+  }
+  if (options.sequential) {
+    const SequentialCampaignOptions& sequential = *options.sequential;
+    if (options.trials != 0 || options.target_half_width != 0.0) {
+      throw std::invalid_argument("set a fixed N or a sequential test, not both");
+    }
+    if (sequential.property.empty() || sequential.max_trials == 0 || sequential.batch_size == 0) {
+      throw std::invalid_argument("a sequential test needs a property, a budget and a batch size");
+    }
+    const SequentialTestOptions& test = sequential.test;
+    [[maybe_unused]] const SequentialProbabilityRatioTest validated(test);  // throws if invalid
+    return {sequential.max_trials,
+            "sequential test on '" + sequential.property +
+                "': H0 p >= " + format_number(test.threshold + test.indifference) +
+                " against H1 p <= " + format_number(test.threshold - test.indifference) +
+                ", alpha " + format_number(test.alpha) + ", beta " + format_number(test.beta) +
+                ", budget " + std::to_string(sequential.max_trials) + " trials"};
+  }
+  if (options.trials > 0) return {options.trials, std::to_string(options.trials) + " trials"};
+  if (options.target_half_width == 0.0) {
+    throw std::invalid_argument("set trials, target_half_width or a sequential test");
+  }
+  const bool hoeffding = options.sample_size_method == SampleSizeMethod::hoeffding;
+  const uint64_t trials =
+      hoeffding ? hoeffding_sample_size(options.target_half_width, options.confidence)
+                : clopper_pearson_sample_size(options.target_half_width, options.confidence);
+  return {trials, std::to_string(trials) + " trials (" +
+                      (hoeffding ? "Chernoff-Hoeffding" : "Clopper-Pearson worst case") +
+                      " for half-width " + format_number(options.target_half_width) + " at " +
+                      format_percent(options.confidence) + " confidence)"};
+}
+
+CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction& run_trial) {
+  ThreadTrialExecutor executor(options.threads, run_trial);
+  return run_campaign(options, executor);
+}
+
+CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& executor) {
+  CampaignSummary summary;
+  summary.fingerprint = options.fingerprint;
+  summary.plan = plan_campaign(options);
+  summary.confidence = options.confidence;
+
+  const fs::path directory(options.output_directory);
+  // Trials beyond this plan (an earlier run planned more) stay in the log but are not used.
+  std::vector<TrialRecord> resumed = prepare_output_directory(options);
+  std::erase_if(resumed,
+                [&](const TrialRecord& record) { return record.index >= summary.plan.trials; });
+  CampaignState state(options, directory / "trials.jsonl", summary.plan.trials, std::move(resumed));
+  if (options.show_progress) {
+    std::ostream& stream = options.progress_stream ? *options.progress_stream : std::cerr;
+    stream << "campaign '" << options.fingerprint << "': " << summary.plan.description << ", "
+           << state.resumed() << " already done in " << options.output_directory << "\n";
+  }
+
+  state.start_clock();
+  if (!options.sequential) {
+    uint64_t next = 0;
+    state.run(executor, next_batch(state, next, summary.plan.trials, summary.plan.trials));
+    summary.trials = summary.plan.trials;
+  } else {
+    const SequentialCampaignOptions& sequential = *options.sequential;
+    SequentialProbabilityRatioTest test(sequential.test);
+    advance_sequential_test(test, sequential.property, state.records());
+    uint64_t next = 0;
+    while (test.decision() == SequentialDecision::continue_testing &&
+           next < sequential.max_trials) {
+      state.run(executor, next_batch(state, next, sequential.max_trials, sequential.batch_size));
+      advance_sequential_test(test, sequential.property, state.records());
+    }
+    summary.trials = test.trials();
+    summary.sequential = SequentialOutcome{sequential.property, sequential.test, test.decision(),
+                                           test.trials(), test.log_likelihood_ratio()};
+  }
+  state.finish();
+
+  summary.properties = estimate_properties(state.records(), summary.trials, options.confidence);
+  summary.timing = state.timing();
+  write_json_atomically(directory / "summary.json", summary.to_json());
+  write_json_atomically(directory / "timing.json", timing_to_json(summary.timing));
+  return summary;
+}
+
+nlohmann::json CampaignSummary::to_json() const {
+  nlohmann::json properties_json = nlohmann::json::object();
+  for (const PropertyEstimate& estimate : properties) {
+    properties_json[estimate.property] = {
+        {"successes", estimate.successes},
+        {"trials", estimate.trials},
+        {"estimate", estimate.estimate},
+        {"interval", {{"lower", estimate.interval.lower}, {"upper", estimate.interval.upper}}},
+        {"confidence", confidence}};
+  }
+  nlohmann::json value = {{"fingerprint", fingerprint},
+                          {"plan", {{"trials", plan.trials}, {"description", plan.description}}},
+                          {"confidence", confidence},
+                          {"trials", trials},
+                          {"properties", properties_json}};
+  if (sequential) {
+    value["sequential"] = {{"property", sequential->property},
+                           {"threshold", sequential->test.threshold},
+                           {"indifference", sequential->test.indifference},
+                           {"alpha", sequential->test.alpha},
+                           {"beta", sequential->test.beta},
+                           {"decision", to_string(sequential->decision)},
+                           {"trials", sequential->trials},
+                           {"log_likelihood_ratio", sequential->log_likelihood_ratio}};
+  }
+  return value;
+}
+
+std::string CampaignSummary::BriefReport() const {
+  std::ostringstream report;
+  report << "Campaign '" << fingerprint << "': " << plan.description << "; estimates use " << trials
+         << " trials, Clopper-Pearson intervals at " << format_percent(confidence) << "\n";
+  size_t name_width = 8;
+  for (const PropertyEstimate& estimate : properties) {
+    name_width = std::max(name_width, estimate.property.size());
+  }
+  char line[256];
+  std::snprintf(line, sizeof line, "%-*s  %16s  %8s  %s\n", static_cast<int>(name_width),
+                "property", "successes/trials", "estimate", "interval");
+  report << line;
+  for (const PropertyEstimate& estimate : properties) {
+    const std::string ratio =
+        std::to_string(estimate.successes) + "/" + std::to_string(estimate.trials);
+    std::snprintf(line, sizeof line, "%-*s  %16s  %8.4f  [%.4f, %.4f]\n",
+                  static_cast<int>(name_width), estimate.property.c_str(), ratio.c_str(),
+                  estimate.estimate, estimate.interval.lower, estimate.interval.upper);
+    report << line;
+  }
+  if (sequential) {
+    report << "Sequential test on '" << sequential->property
+           << "': " << to_string(sequential->decision) << " after " << sequential->trials
+           << " trials\n";
+  }
+  std::snprintf(line, sizeof line,
+                "Timing: %.3g s wall, %.3g trials/s, trial mean %.3g s, max %.3g s "
+                "(%llu run, %llu resumed)\n",
+                timing.wall_time_s, timing.trials_per_s, timing.mean_trial_time_s,
+                timing.max_trial_time_s, static_cast<unsigned long long>(timing.trials_run),
+                static_cast<unsigned long long>(timing.resumed_trials));
+  report << line;
+  return report.str();
+}
+
+}  // namespace handover

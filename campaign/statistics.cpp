@@ -1,0 +1,110 @@
+#include "campaign/statistics.hpp"
+
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace handover {
+namespace {
+
+void check_confidence(double confidence) {
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    throw std::invalid_argument("confidence must lie in (0, 1), got " + std::to_string(confidence));
+  }
+}
+
+void check_counts(uint64_t successes, uint64_t trials) {
+  if (trials == 0) throw std::invalid_argument("an interval needs at least one trial");
+  if (successes > trials) {
+    throw std::invalid_argument("successes (" + std::to_string(successes) + ") exceed trials (" +
+                                std::to_string(trials) + ")");
+  }
+}
+
+void check_half_width(double half_width) {
+  if (!(half_width > 0.0 && half_width < 0.5)) {
+    throw std::invalid_argument("half-width must lie in (0, 0.5), got " +
+                                std::to_string(half_width));
+  }
+}
+
+// z(1-α/2), the two-sided standard normal quantile.
+double normal_quantile(double confidence) {
+  return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
+}
+
+}  // namespace
+
+ProbabilityInterval clopper_pearson_interval(uint64_t successes, uint64_t trials,
+                                             double confidence) {
+  check_confidence(confidence);
+  check_counts(successes, trials);
+  const double alpha = 1.0 - confidence;
+  const auto k = static_cast<double>(successes);
+  const auto n = static_cast<double>(trials);
+  ProbabilityInterval interval;
+  if (successes > 0) interval.lower = boost::math::ibeta_inv(k, n - k + 1.0, alpha / 2.0);
+  if (successes < trials)
+    interval.upper = boost::math::ibeta_inv(k + 1.0, n - k, 1.0 - alpha / 2.0);
+  return interval;
+}
+
+ProbabilityInterval wilson_interval(uint64_t successes, uint64_t trials, double confidence) {
+  check_confidence(confidence);
+  check_counts(successes, trials);
+  const double z = normal_quantile(confidence);
+  const auto n = static_cast<double>(trials);
+  const double estimate = static_cast<double>(successes) / n;
+  const double denominator = 1.0 + z * z / n;
+  const double centre = (estimate + z * z / (2.0 * n)) / denominator;
+  const double spread =
+      z / denominator * std::sqrt(estimate * (1.0 - estimate) / n + z * z / (4.0 * n * n));
+  // Clamped so rounding never puts a bound a hair outside [0, 1].
+  return {std::max(0.0, centre - spread), std::min(1.0, centre + spread)};
+}
+
+MeanInterval mean_confidence_interval(const std::vector<double>& values, double confidence) {
+  check_confidence(confidence);
+  if (values.size() < 2) {
+    throw std::invalid_argument("a confidence interval of a mean needs at least two values");
+  }
+  const auto n = static_cast<double>(values.size());
+  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
+  double squares = 0.0;
+  for (double value : values) squares += (value - mean) * (value - mean);
+  const double standard_error = std::sqrt(squares / (n - 1.0) / n);
+  const double t = boost::math::quantile(boost::math::students_t(n - 1.0), 0.5 + 0.5 * confidence);
+  return {mean, mean - t * standard_error, mean + t * standard_error};
+}
+
+uint64_t hoeffding_sample_size(double half_width, double confidence) {
+  check_confidence(confidence);
+  check_half_width(half_width);
+  const double delta = 1.0 - confidence;
+  return static_cast<uint64_t>(std::ceil(std::log(2.0 / delta) / (2.0 * half_width * half_width)));
+}
+
+uint64_t clopper_pearson_sample_size(double half_width, double confidence) {
+  check_confidence(confidence);
+  check_half_width(half_width);
+  const auto narrow_enough = [&](uint64_t trials) {
+    return clopper_pearson_interval(trials / 2, trials, confidence).half_width() <= half_width;
+  };
+  // The worst-case half-width shrinks with n, so bisect between a failing and a passing n. The
+  // Hoeffding n is a passing start in practice; doubling covers any case where it is not.
+  uint64_t failing = 1;
+  uint64_t passing = std::max<uint64_t>(2, hoeffding_sample_size(half_width, confidence));
+  while (!narrow_enough(passing)) passing *= 2;
+  if (narrow_enough(failing)) return failing;
+  while (passing - failing > 1) {
+    const uint64_t middle = failing + (passing - failing) / 2;
+    (narrow_enough(middle) ? passing : failing) = middle;
+  }
+  return passing;
+}
+
+}  // namespace handover

@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "campaign/statistics.hpp"
+
+namespace handover {
+namespace {
+
+constexpr double kTolerance = 1e-5;
+
+TEST(ClopperPearson, MatchesPublishedValues) {
+  ProbabilityInterval a = clopper_pearson_interval(3, 10, 0.95);
+  EXPECT_NEAR(a.lower, 0.066739, kTolerance);
+  EXPECT_NEAR(a.upper, 0.652453, kTolerance);
+  ProbabilityInterval b = clopper_pearson_interval(95, 100, 0.95);
+  EXPECT_NEAR(b.lower, 0.887164, kTolerance);
+  EXPECT_NEAR(b.upper, 0.983575, kTolerance);
+}
+
+TEST(ClopperPearson, EdgesHaveClosedForms) {
+  // k = 0: upper = 1 - (α/2)^(1/n); k = n: lower = (α/2)^(1/n).
+  ProbabilityInterval none = clopper_pearson_interval(0, 20, 0.95);
+  EXPECT_EQ(none.lower, 0.0);
+  EXPECT_NEAR(none.upper, 0.168433, kTolerance);
+  EXPECT_NEAR(none.upper, 1.0 - std::pow(0.025, 1.0 / 20.0), 1e-12);
+  ProbabilityInterval all = clopper_pearson_interval(20, 20, 0.95);
+  EXPECT_EQ(all.upper, 1.0);
+  EXPECT_NEAR(all.lower, std::pow(0.025, 1.0 / 20.0), 1e-12);
+}
+
+TEST(ClopperPearson, IsSymmetricUnderSwappingSuccessesAndFailures) {
+  ProbabilityInterval a = clopper_pearson_interval(7, 40, 0.99);
+  ProbabilityInterval b = clopper_pearson_interval(33, 40, 0.99);
+  EXPECT_NEAR(a.lower, 1.0 - b.upper, 1e-12);
+  EXPECT_NEAR(a.upper, 1.0 - b.lower, 1e-12);
+}
+
+TEST(ClopperPearson, RejectsInvalidInput) {
+  EXPECT_THROW(clopper_pearson_interval(1, 0, 0.95), std::invalid_argument);
+  EXPECT_THROW(clopper_pearson_interval(5, 4, 0.95), std::invalid_argument);
+  EXPECT_THROW(clopper_pearson_interval(2, 4, 1.0), std::invalid_argument);
+}
+
+TEST(Wilson, MatchesPublishedValues) {
+  // k = 3, n = 10, z = 1.959964: Newcombe (1998), method 3.
+  ProbabilityInterval a = wilson_interval(3, 10, 0.95);
+  EXPECT_NEAR(a.lower, 0.107789, kTolerance);
+  EXPECT_NEAR(a.upper, 0.603222, kTolerance);
+  ProbabilityInterval none = wilson_interval(0, 20, 0.95);
+  EXPECT_EQ(none.lower, 0.0);
+  EXPECT_NEAR(none.upper, 0.161125, kTolerance);  // z²/(n + z²)
+}
+
+TEST(MeanConfidenceInterval, UsesStudentT) {
+  // Mean 3, sample standard deviation √2.5, t(0.975; 4) = 2.776445.
+  MeanInterval interval = mean_confidence_interval({1, 2, 3, 4, 5}, 0.95);
+  EXPECT_DOUBLE_EQ(interval.mean, 3.0);
+  const double half_width = 2.776445105 * std::sqrt(2.5 / 5.0);
+  EXPECT_NEAR(interval.lower, 3.0 - half_width, 1e-8);
+  EXPECT_NEAR(interval.upper, 3.0 + half_width, 1e-8);
+  // t(0.995; 1) = 63.656741: two values 0 and 2 give mean 1, standard error 1.
+  MeanInterval pair = mean_confidence_interval({0, 2}, 0.99);
+  EXPECT_NEAR(pair.upper - pair.mean, 63.6567411, 1e-6);
+  EXPECT_THROW(mean_confidence_interval({1.0}, 0.95), std::invalid_argument);
+}
+
+TEST(SampleSize, HoeffdingMatchesClosedForm) {
+  // ln(2/0.05) / (2 · 0.01²) = 18444.4
+  EXPECT_EQ(hoeffding_sample_size(0.01, 0.95), 18445u);
+  // ln(2/0.01) / (2 · 0.05²) = 1059.66
+  EXPECT_EQ(hoeffding_sample_size(0.05, 0.99), 1060u);
+  EXPECT_THROW(hoeffding_sample_size(0.0, 0.95), std::invalid_argument);
+}
+
+TEST(SampleSize, ClopperPearsonIsTheSmallestSufficientN) {
+  for (double half_width : {0.1, 0.05, 0.02}) {
+    for (double confidence : {0.9, 0.95, 0.99}) {
+      const uint64_t n = clopper_pearson_sample_size(half_width, confidence);
+      EXPECT_LE(clopper_pearson_interval(n / 2, n, confidence).half_width(), half_width);
+      EXPECT_GT(clopper_pearson_interval((n - 1) / 2, n - 1, confidence).half_width(), half_width);
+      // Between the normal approximation z²/(4ε²) and the Hoeffding bound.
+      const double z = confidence == 0.9 ? 1.644854 : confidence == 0.95 ? 1.959964 : 2.575829;
+      EXPECT_GE(static_cast<double>(n), z * z / (4.0 * half_width * half_width));
+      EXPECT_LT(n, hoeffding_sample_size(half_width, confidence));
+    }
+  }
+}
+
+TEST(SampleSize, ClopperPearsonWorstCaseHalfWidthShrinksWithN) {
+  // The bisection in clopper_pearson_sample_size relies on this.
+  double previous = 1.0;
+  for (uint64_t n = 1; n <= 3000; ++n) {
+    const double half_width = clopper_pearson_interval(n / 2, n, 0.95).half_width();
+    ASSERT_LT(half_width, previous) << "n = " << n;
+    previous = half_width;
+  }
+}
+
+}  // namespace
+}  // namespace handover

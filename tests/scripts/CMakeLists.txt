@@ -1,0 +1,20 @@
+# Checks on the repository itself: the layer order of includes (docs/architecture.md) and no
+# citation of material outside the repository.
+add_test(NAME repository_layers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_check_layers.sh
+    ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME repository_citations
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check_citations.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(repository_layers repository_citations PROPERTIES LABELS unit)
+
+# The install tree: find_package(handover) from another project; the program relocatable.
+add_test(NAME repository_install
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(repository_install PROPERTIES LABELS unit)
+
+# Formatting by the root .clang-format (clang-format comes with scripts/setup.sh).
+find_program(HANDOVER_CLANG_FORMAT clang-format)
+if(HANDOVER_CLANG_FORMAT)
+  add_test(NAME repository_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(repository_format PROPERTIES LABELS unit)
+endif()

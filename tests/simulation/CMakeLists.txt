@@ -1,0 +1,1 @@
+handover_test(test_simulation SOURCES test_online_trial.cpp LIBRARIES handover::simulation)
