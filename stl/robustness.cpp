@@ -224,9 +224,11 @@ void RobustnessEvaluator::evaluate_node(int index, const SignalTable& table, Rob
           sliding_maximum(operand, windows_.first, windows_.last, values, windows_.deque);
       });
       if (index == bound_.formula.root() && node.kind == NodeKind::always) {
-        // The first failing sample of the root's window: same subtraction as the window.
-        for (std::size_t j = 0; j < n && times_s[j] - times_s[0] <= node.upper_s; ++j)
-          if (times_s[j] - times_s[0] >= node.lower_s && left.values[j] <= 0.0) {
+        // The first failing sample of the root's window: the window's own membership rule.
+        for (std::size_t j = 0;
+             j < n && times_s[j] - times_s[0] <= node.upper_s + kWindowTolerance_s; ++j)
+          if (in_interval(times_s[j] - times_s[0], node.lower_s, node.upper_s) &&
+              left.values[j] <= 0.0) {
             result->first_violation_time_s = times_s[j];
             break;
           }

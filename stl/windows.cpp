@@ -45,12 +45,13 @@ void compute_windows(std::span<const double> times_s, double lower_s, double upp
   int first = 0, last = -1;
   for (int i = 0; i < n; ++i) {
     const double t = times_s[i];
+    const double lower = lower_s - kWindowTolerance_s, upper = upper_s + kWindowTolerance_s;
     if (direction == TimeDirection::future) {
-      while (first < n && times_s[first] - t < lower_s) ++first;
-      while (last + 1 < n && times_s[last + 1] - t <= upper_s) ++last;
+      while (first < n && times_s[first] - t < lower) ++first;
+      while (last + 1 < n && times_s[last + 1] - t <= upper) ++last;
     } else {
-      while (t - times_s[first] > upper_s) ++first;
-      while (last + 1 < n && t - times_s[last + 1] >= lower_s) ++last;
+      while (t - times_s[first] > upper) ++first;
+      while (last + 1 < n && t - times_s[last + 1] >= lower) ++last;
     }
     workspace.first[i] = first;
     workspace.last[i] = last;

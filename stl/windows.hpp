@@ -2,16 +2,26 @@
 // Time-based sliding windows on a non-uniform sample grid, in time linear in the trace length.
 //
 // For sample i and interval [a, b] (seconds), the window is every sample j with
-//   future: a <= t_j - t_i <= b        past: a <= t_i - t_j <= b
-// computed with exactly these floating-point subtractions. As t is strictly increasing, each
-// window is a contiguous index range whose ends never move backwards as i grows; samples past
-// either end of the trace are simply absent.
+//   future: a - ε <= t_j - t_i <= b + ε        past: a - ε <= t_i - t_j <= b + ε
+// with ε = kWindowTolerance_s. Sample times such as 0.1 · 3 are not exact in binary, so
+// t_j - t_i comes out a rounding error above or below the interval's end; ε, far above that
+// rounding and far below any sample period, makes the decision independent of it (a sample
+// 0.3 s ahead is in [0, 0.3] at every sample of a 0.1 s trace). As t is strictly increasing,
+// each window is a contiguous index range whose ends never move backwards as i grows; samples
+// past either end of the trace are simply absent.
 #include <span>
 #include <vector>
 
 namespace handover {
 
 enum class TimeDirection { future, past };
+
+inline constexpr double kWindowTolerance_s = 1e-9;
+
+// Whether a sample `offset_s` ahead (future) or behind (past) lies in the interval.
+inline bool in_interval(double offset_s, double lower_s, double upper_s) {
+  return offset_s >= lower_s - kWindowTolerance_s && offset_s <= upper_s + kWindowTolerance_s;
+}
 
 // Scratch storage the window algorithms reuse between calls; sized on first use.
 struct WindowWorkspace {

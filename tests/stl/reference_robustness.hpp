@@ -48,7 +48,9 @@ inline bool in_window(const FormulaNode& node, const SignalTable& table, std::si
   const std::vector<double>& t = table.times_s();
   const bool past = node.kind == NodeKind::historically || node.kind == NodeKind::once;
   const double offset_s = past ? t[i] - t[j] : t[j] - t[i];
-  return offset_s >= node.lower_s && offset_s <= node.upper_s;
+  // The tolerance of stl/windows.hpp, written out: the reference states the rule independently.
+  constexpr double tolerance_s = 1e-9;
+  return offset_s >= node.lower_s - tolerance_s && offset_s <= node.upper_s + tolerance_s;
 }
 
 inline bool mode_atom_holds(const FormulaNode& node, const SignalTable& table, std::size_t i) {

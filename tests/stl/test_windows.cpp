@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "stl/windows.hpp"
@@ -24,6 +26,37 @@ TEST(Windows, PastWindowsOnANonUniformGrid) {
   compute_windows(kTimes, 0.0, 0.5, TimeDirection::past, workspace);
   EXPECT_EQ(workspace.first, (std::vector<int>{0, 0, 1, 3, 3, 5}));
   EXPECT_EQ(workspace.last, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+}
+
+// On a 0.1 s trace t_j - t_i is a rounding error off the interval's end at about half the
+// samples (0.30000000000000004 > 0.3); membership must not depend on it. Both grids a trace
+// can carry: times computed as k · 0.1, and times read from CSV text ("0.3").
+TEST(Windows, IntervalEndsOnA0_1sGridDoNotDependOnRounding) {
+  const int n = 601;
+  std::vector<double> computed(n), parsed(n);
+  for (int k = 0; k < n; ++k) {
+    computed[k] = k * 0.1;
+    parsed[k] = std::stod(std::to_string(k / 10) + "." + std::to_string(k % 10));
+  }
+  for (const std::vector<double>* times : {&computed, &parsed}) {
+    for (const double bound_s : {0.3, 0.7, 1.3, 1.5, 5.0, 30.0}) {
+      const int steps = static_cast<int>(std::lround(bound_s / 0.1));
+      WindowWorkspace future, past, point;
+      compute_windows(*times, 0.0, bound_s, TimeDirection::future, future);
+      compute_windows(*times, 0.0, bound_s, TimeDirection::past, past);
+      compute_windows(*times, bound_s, bound_s, TimeDirection::future, point);
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(future.first[i], i) << bound_s << " at " << i;
+        ASSERT_EQ(future.last[i], std::min(i + steps, n - 1)) << bound_s << " at " << i;
+        ASSERT_EQ(past.first[i], std::max(i - steps, 0)) << bound_s << " at " << i;
+        ASSERT_EQ(past.last[i], i) << bound_s << " at " << i;
+        if (i + steps < n) {
+          ASSERT_EQ(point.first[i], i + steps) << bound_s << " at " << i;
+          ASSERT_EQ(point.last[i], i + steps) << bound_s << " at " << i;
+        }
+      }
+    }
+  }
 }
 
 TEST(Windows, SlidingExtremaWithEmptyWindows) {
