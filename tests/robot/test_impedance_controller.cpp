@@ -29,6 +29,22 @@ TEST(ImpedanceController, OnTheSetPointAndStillItOnlyCompensatesGravity) {
   EXPECT_LT((torques - model.gravity_torques(kPose)).norm(), 1e-12);
 }
 
+// Jₐ by central differences of the forward kinematics (not position_jacobian, not
+// compound_jacobian), and its last row written out: q3 is joint 3.
+Eigen::Matrix4d compound_jacobian_by_differences(const ArmModel& model, const JointVector& q) {
+  Eigen::Matrix4d jacobian = Eigen::Matrix4d::Zero();
+  const double h = 1e-6;
+  for (int j = 0; j < 4; ++j) {
+    JointVector plus = q, minus = q;
+    plus(j) += h;
+    minus(j) -= h;
+    jacobian.block<3, 1>(0, j) =
+        (model.tool_position_m(plus) - model.tool_position_m(minus)) / (2.0 * h);
+  }
+  jacobian(3, 2) = 1.0;
+  return jacobian;
+}
+
 TEST(ImpedanceController, SpringAndDamperActThroughTheCompoundJacobian) {
   const ArmModel model = load_arm("wam1");
   const ImpedanceGains gains;
@@ -36,19 +52,22 @@ TEST(ImpedanceController, SpringAndDamperActThroughTheCompoundJacobian) {
   set_point.position_m += Eigen::Vector3d(0.01, -0.02, 0.005);
   set_point.q3_rad += 0.05;
   set_point.velocity_m_per_s = Eigen::Vector3d(0.01, 0.0, 0.02);
-  const Eigen::Matrix4d jacobian = compound_jacobian(model.position_jacobian(kPose));
+  set_point.q3_rate_rad_per_s = 0.3;  // ȧ_d's twist rate: the damper acts on ȧ − ȧ_d in q3 too
+  const Eigen::Matrix4d jacobian = compound_jacobian_by_differences(model, kPose);
   Eigen::Vector4d error, rate_error;
   error << model.tool_position_m(kPose) - set_point.position_m, kPose(2) - set_point.q3_rad;
   rate_error = jacobian * kRates;
   rate_error.head<3>() -= set_point.velocity_m_per_s;
-  // τ = g − Jₐᵀ (K_p (a − a_d) + K_d (ȧ − ȧ_d)), paper Sec. 3.1.
+  rate_error(3) -= set_point.q3_rate_rad_per_s;
+  // τ = g − Jₐᵀ (K_p (a − a_d) + K_d (ȧ − ȧ_d)), paper Sec. 3.1, with the shipped gains typed in.
   const JointTorques expected =
       model.gravity_torques(kPose) -
       jacobian.transpose() * (Eigen::Vector4d(500, 500, 500, 10).cwiseProduct(error) +
                               Eigen::Vector4d(50, 50, 50, 2).cwiseProduct(rate_error));
-  EXPECT_LT((impedance_torques(model, kPose, kRates, set_point, gains) - expected).norm(), 1e-12);
-  // Jₐ's last row selects q3: a twist error alone moves only joint 3.
-  EXPECT_EQ(jacobian.row(3), Eigen::RowVector4d(0, 0, 1, 0));
+  // Central differences are accurate to about h² · |∂³x/∂q³| ≈ 1e-12 m/rad: far below 1e-6 N·m.
+  EXPECT_LT((impedance_torques(model, kPose, kRates, set_point, gains) - expected).norm(), 1e-6);
+  EXPECT_LT((compound_jacobian(model.position_jacobian(kPose)) - jacobian).norm(), 1e-8);
+  // A twist error alone moves only joint 3.
   CompoundSetPoint twisted = set_point_at(model, kPose);
   twisted.q3_rad += 0.1;
   const JointTorques twist_only =

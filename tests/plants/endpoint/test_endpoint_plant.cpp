@@ -46,6 +46,22 @@ double underdamped(double m, double d, double k, double x_eq, double x0, double 
          std::exp(-zeta * omega * t) * (a * std::cos(omega_d * t) + b * std::sin(omega_d * t));
 }
 
+// Where eqs. 4–6 come to rest (docs/model.md, x_d1 in eq. 6), written out per mode from the
+// config's numbers, independent of EndpointPlant::equilibrium:
+//   empty: K2 (x_d2 − x) = 0;  WAM2: K2 (x_d2 − x) − m_obj g e_z = 0;
+//   both:  K2 (x_d2 − x) + K1 (x_d1 − x) − m_obj g e_z = 0.
+Eigen::Vector3d rest_point(GraspMode mode, const ImpedanceParameters& p, const Eigen::Vector3d& xd1,
+                           const Eigen::Vector3d& xd2, double object_mass_kg) {
+  Eigen::Vector3d x;
+  for (int i = 0; i < 3; ++i) {
+    const double k2 = p.wam2_stiffness_N_per_m[i], k1 = p.wam1_stiffness_N_per_m[i];
+    const double weight = (i == 2 && mode != GraspMode::empty) ? object_mass_kg * 9.81 : 0.0;
+    x[i] = mode == GraspMode::both ? (k2 * xd2[i] + k1 * xd1[i] - weight) / (k1 + k2)
+                                   : xd2[i] - weight / k2;
+  }
+  return x;
+}
+
 struct ModeCase {
   GraspMode from;
   HandCommand command;
@@ -62,10 +78,9 @@ TEST_P(EndpointClosedForm, CvodeMatchesTheLinearOdeSolution) {
   const Trace trace = simulate(plant, task, {object_mass, 1, 0}, 0.1);
   const ImpedanceParameters& p = plant.config().impedance;
   const Eigen::Vector3d xd1 = task.wam1.sample(0).position_m, xd2 = task.wam2.sample(0).position_m;
-  const Eigen::Vector3d start =
-      plant.equilibrium(c.from, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
-  const Eigen::Vector3d end =
-      plant.equilibrium(c.to, xd1, xd2, object_mass, Eigen::Vector3d::Zero());
+  ASSERT_EQ(p.gravity_m_per_s2, 9.81);
+  const Eigen::Vector3d start = rest_point(c.from, p, xd1, xd2, object_mass);
+  const Eigen::Vector3d end = rest_point(c.to, p, xd1, xd2, object_mass);
   const double scale = (end - start).norm();
   ASSERT_GT(scale, 1e-3);
   double mass = p.wam2_mass_kg + (c.to != GraspMode::empty ? object_mass : 0.0) +
@@ -183,11 +198,40 @@ TEST_F(ShippedTask, SameSeedGivesByteIdenticalTraceRegardlessOfOtherTrials) {
   EXPECT_NE(read_text_file(dir.file("batch2.csv")), read_text_file(dir.file("batch3.csv")));
 }
 
+// docs/model.md: the per-trial bias force (σ 2 N per axis, 4 mm at 500 N/m), friction (1 N) and
+// encoder offset (σ 3 mm per axis) give steady-state errors of a few millimetres to a few
+// centimetres. At rest in `empty` (5–15 s, WAM2 held still) the error is those effects alone:
+// about 5–15 mm, not the 1–2 mm of encoder noise alone, nor more than a few cm. Holding the
+// 2.05 kg object in `WAM2` (37.5–38 s) WAM2 sags m g / K_P2 = 4.0 cm on top of them.
 TEST_F(ShippedTask, SteadyStateErrorsAreAFewMillimetresToCentimetres) {
-  // docs/model.md: bias force, friction and encoder offset give errors of a few cm at most.
-  const Trace trace = simulate(plant, task_config.task("transfer"), {2.05, 9, 0}, 0.1);
-  for (const TraceSample& s : trace.samples)
-    EXPECT_LT((s.position_m - s.setpoint2_m).norm(), 0.08) << s.time_s;
+  const Task task = task_config.task("transfer");
+  const double sag_m = 2.05 * 9.81 / plant.config().impedance.wam2_stiffness_N_per_m.z();
+  double empty_sum = 0.0, sag_sum = 0.0;
+  const int trials = 20;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Trace trace = simulate(plant, task, {2.05, 9, static_cast<uint64_t>(trial)}, 0.1);
+    double empty_error = 0.0, sag = 0.0;
+    int empty_samples = 0, sag_samples = 0;
+    for (const TraceSample& s : trace.samples) {
+      const Eigen::Vector3d error = s.position_m - s.setpoint2_m;
+      if (s.time_s >= 5.0 && s.time_s <= 15.0) empty_error += error.norm(), ++empty_samples;
+      if (s.time_s >= 37.5 && s.time_s <= 38.0 && s.mode == GraspMode::WAM2)
+        sag += -error.z(), ++sag_samples;
+      EXPECT_LT(error.norm(), 0.08) << "trial " << trial << " at " << s.time_s;
+    }
+    ASSERT_GT(empty_samples, 90);
+    ASSERT_GT(sag_samples, 3) << "trial " << trial;
+    empty_error /= empty_samples;
+    sag /= sag_samples;
+    EXPECT_GT(empty_error, 0.001) << "trial " << trial;
+    EXPECT_LT(empty_error, 0.03) << "trial " << trial;
+    EXPECT_NEAR(sag, sag_m, 0.015) << "trial " << trial;
+    empty_sum += empty_error;
+    sag_sum += sag;
+  }
+  EXPECT_GT(empty_sum / trials, 0.004);
+  EXPECT_LT(empty_sum / trials, 0.015);
+  EXPECT_NEAR(sag_sum / trials, sag_m, 0.003);
 }
 
 }  // namespace
