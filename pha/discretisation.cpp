@@ -63,6 +63,11 @@ std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(co
   for (const ModeDynamics& d : model.dynamics) couple_states(d.A);
   couple_states(model.process_noise_density);
   couple_states(model.initial_state_covariance);
+  for (const auto& reset : model.resets)
+    if (reset) {
+      couple_states(reset->R);
+      couple_states(reset->Q);
+    }
   for (int r = 0; r < p; ++r) {
     for (int i = 0; i < n; ++i)
       if (model.C(r, i) != 0.0) components.join(n + r, i);
@@ -110,6 +115,14 @@ DiscreteModel discretise(const PhaModel& model) {
       block.Ad.push_back(slice(mode.Ad, states, states));
       block.Qd.push_back(slice(mode.Qd, states, states));
     }
+    const size_t transitions = model.modes.size() * model.modes.size();
+    block.reset_R.resize(transitions);
+    block.reset_Q.resize(transitions);
+    for (size_t t = 0; t < transitions && !model.resets.empty(); ++t)
+      if (model.resets[t]) {
+        block.reset_R[t] = slice(model.resets[t]->R, states, states);
+        block.reset_Q[t] = slice(model.resets[t]->Q, states, states);
+      }
     discrete.blocks.push_back(std::move(block));
   }
   return discrete;

@@ -33,6 +33,9 @@ struct StateBlock {
   std::vector<BlockMatrix> Ad;   // per mode
   std::vector<BlockMatrix> Qd;   // per mode
   BlockMatrix initial_covariance;
+  // Per transition from * modes + to with a reset: its R and Q on this block (empty otherwise).
+  std::vector<BlockMatrix> reset_R;
+  std::vector<BlockMatrix> reset_Q;
 };
 
 struct DiscreteModel {
@@ -49,7 +52,8 @@ DiscreteMode discretise_mode(const ModeDynamics& dynamics, const Eigen::MatrixXd
                              double step_s);
 
 // Groups states (and observations) into independent blocks from the sparsity of every mode's
-// A, of Q_c, C, R and the prior covariance.
+// A, of Q_c, C, R, the prior covariance and every reset's R and Q (a reset may not couple
+// blocks: it is applied block by block).
 std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(const PhaModel& model);
 
 }  // namespace handover

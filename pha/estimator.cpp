@@ -1,6 +1,7 @@
 #include "pha/estimator.hpp"
 
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -19,9 +20,10 @@ const double kUnderflowLogLikelihood = std::log(std::numeric_limits<double>::min
 
 // Necessary for positive definiteness and cheap (no factorisation, no heap): a finite,
 // positive diagonal and every correlation within [−1, 1].
+// A zero variance is allowed: a state known exactly (a mode-entry state reset to a constant).
 bool plausibly_positive_definite(const BlockMatrix& covariance) {
   for (int i = 0; i < covariance.rows(); ++i) {
-    if (!std::isfinite(covariance(i, i)) || covariance(i, i) <= 0.0) return false;
+    if (!std::isfinite(covariance(i, i)) || covariance(i, i) < 0.0) return false;
     for (int j = 0; j < i; ++j)
       if (!(covariance(i, j) * covariance(i, j) <= covariance(i, i) * covariance(j, j)))
         return false;
@@ -49,6 +51,17 @@ StepCommand CommandClock::advance(int command) {
   return {command, new_run, remaining <= 1 ? 1.0 : 1.0 / remaining};
 }
 
+double windowed_nis_threshold(int observation_size, int window_steps, double false_alarm_probability) {
+  const double decay = 1.0 - 1.0 / window_steps;
+  if (window_steps == 1)
+    return boost::math::quantile(boost::math::complement(
+        boost::math::chi_squared(observation_size), false_alarm_probability));
+  const double scale = 1.0 / (1.0 + decay);
+  const double dof = observation_size * (1.0 + decay) / (1.0 - decay);
+  return scale * boost::math::quantile(boost::math::complement(boost::math::chi_squared(dof),
+                                                               false_alarm_probability));
+}
+
 double log_sum_exp(const double* values, size_t count) {
   double largest = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < count; ++i) largest = std::max(largest, values[i]);
@@ -68,6 +81,11 @@ HybridEstimator::HybridEstimator(const DiscreteModel& model, bool fixed_size_blo
   estimate_.state_mean = Eigen::VectorXd::Zero(n);
   estimate_.state_covariance = Eigen::MatrixXd::Zero(n, n);
   forcing_.resize(model.modes.size() * model.blocks.size());
+  reset_offset_.resize(model.modes.size() * model.modes.size() * model.blocks.size());
+  fit_decay_ = 1.0 - 1.0 / model.model.validity.window_steps;
+  estimate_.model_fit_threshold =
+      windowed_nis_threshold(model.model.observation_size(), model.model.validity.window_steps,
+                             model.model.validity.false_alarm_probability);
   deviation_ = Eigen::VectorXd::Zero(n);
   outcome_pending_ = Eigen::VectorXd::Zero(model.model.mode_count());
   previous_mode_probabilities_ = outcome_pending_;
@@ -119,6 +137,18 @@ void HybridEstimator::step(int command, const Eigen::Ref<const Eigen::VectorXd>&
         f[i] = d.cd[block.states[i]] + d.Bd.row(block.states[i]).dot(input);
     }
   }
+  const size_t modes = model_.modes.size();
+  for (size_t t = 0; t < modes * modes && !model_.model.resets.empty(); ++t) {
+    const auto& reset = model_.model.resets[t];
+    if (!reset) continue;
+    for (size_t b = 0; b < blocks; ++b) {
+      const StateBlock& block = model_.blocks[b];
+      BlockVector& r = reset_offset_[t * blocks + b];
+      r.resize(block.states.size());
+      for (size_t i = 0; i < block.states.size(); ++i)
+        r[i] = reset->r[block.states[i]] + reset->G.row(block.states[i]).dot(input);
+    }
+  }
   for (size_t b = 0; b < blocks; ++b) {
     const StateBlock& block = model_.blocks[b];
     observation_[b].resize(block.observations.size());
@@ -161,24 +191,38 @@ void HybridEstimator::recover(Recovery reason,
   estimate_.recovered = reason;
 }
 
-double HybridEstimator::propagate(HybridGaussian& gaussian, int mode) {
+double HybridEstimator::propagate(HybridGaussian& gaussian, int mode, double& fit) {
   const size_t blocks = model_.blocks.size();
-  double log_likelihood = 0.0;
+  double log_likelihood = 0.0, nis = 0.0;
   for (size_t b = 0; b < blocks; ++b) {
     const StateBlock& block = model_.blocks[b];
     BlockGaussian& g = gaussian.blocks[b];
     const BlockVector& forcing = forcing_[mode * blocks + b];
+    double block_nis = 0.0;
     if (fixed_size_blocks_) {
       kalman_predict_sized<2, 2>(g, block.Ad[mode], forcing, block.Qd[mode]);
-      log_likelihood += kalman_update_sized<2, 2>(g, observation_[b], block.C, block.R);
+      log_likelihood += kalman_update_sized<2, 2>(g, observation_[b], block.C, block.R, &block_nis);
     } else {
       kalman_predict(g, block.Ad[mode], forcing, block.Qd[mode]);
-      log_likelihood += kalman_update(g, observation_[b], block.C, block.R);
+      log_likelihood += kalman_update(g, observation_[b], block.C, block.R, block_nis);
     }
+    nis += block_nis;
     covariance_lost_ = covariance_lost_ || !plausibly_positive_definite(g.covariance);
   }
+  fit = fit_decay_ * fit + nis;
   best_log_likelihood_ = std::max(best_log_likelihood_, log_likelihood);
   return log_likelihood;
+}
+
+void HybridEstimator::apply_reset(HybridGaussian& gaussian, int from, int to) const {
+  if (!has_reset(from, to)) return;
+  const size_t blocks = model_.blocks.size();
+  const size_t transition = static_cast<size_t>(from) * model_.modes.size() + to;
+  for (size_t b = 0; b < blocks; ++b) {
+    const StateBlock& block = model_.blocks[b];
+    kalman_predict(gaussian.blocks[b], block.reset_R[transition],
+                   reset_offset_[transition * blocks + b], block.reset_Q[transition]);
+  }
 }
 
 void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double captured_mass) {
@@ -188,10 +232,12 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
   e.state_covariance.setZero();
   e.hypotheses = 0;
   outcome_pending_.setZero();
+  e.model_fit = std::numeric_limits<double>::infinity();
   for (const Hypothesis& h : hypotheses) {
     const double w = std::exp(h.log_weight);
     if (w == 0.0) continue;  // impossible states (IMM, GPB2) hold stale Gaussians
     ++e.hypotheses;
+    e.model_fit = std::min(e.model_fit, h.fit);
     e.mode_probabilities[h.mode] += w;
     outcome_pending_[h.mode] += w * h.pending;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
@@ -219,6 +265,8 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
     if (e.mode_probabilities[m] > 0.0) outcome_pending_[m] /= e.mode_probabilities[m];
   e.mode_probabilities.maxCoeff(&e.map_mode);
   e.captured_mass = captured_mass;
+  if (e.hypotheses == 0) e.model_fit = 0.0;
+  e.model_explains_data = e.model_fit <= e.model_fit_threshold;
 }
 
 std::unique_ptr<HybridEstimator> make_estimator(const std::string& name, const DiscreteModel& model,

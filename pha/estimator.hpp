@@ -28,6 +28,9 @@ struct Hypothesis {
   double pending = 0.0;
   HybridGaussian gaussian;
   uint64_t recent_modes = 0;  // kbest-merge: the last modes, base-(mode count) digits
+  // Model validity: exponentially weighted sum of this trajectory's normalised innovations
+  // squared, s ← λ s + NIS, λ = 1 − 1/window (PhaModel::validity); merged by weight.
+  double fit = 0.0;
 };
 
 // Why a step re-initialised from its observation instead of keeping the filter's result
@@ -48,7 +51,17 @@ struct EstimateStep {
   double captured_mass = 1.0;  // share of all successors' weight the kept hypotheses hold
   int hypotheses = 0;
   Recovery recovered = Recovery::none;  // this step re-initialised from its observation
+  // Model validity: the smallest windowed NIS sum over the hypotheses held (the best-fitting
+  // one), its threshold (the 1 − α quantile of that sum under the model: scaled χ²), and
+  // whether any hypothesis explains the recent observations (model_fit ≤ threshold).
+  double model_fit = 0.0;
+  double model_fit_threshold = 0.0;
+  bool model_explains_data = true;
 };
+
+// The threshold of the windowed NIS sum s = Σᵢ λⁱ NISᵢ, NISᵢ ~ χ²(p) independent: s ≈ c χ²(ν)
+// with c = 1/(1 + λ), ν = p (1 + λ)/(1 − λ) (matching mean and variance); its 1 − α quantile.
+double windowed_nis_threshold(int observation_size, int window_steps, double false_alarm_probability);
 
 // When a command's single outcome falls inside its window (MODEL.md): with N = the model's
 // window length in steps, the j-th step of a command's run (j = 0..N−1) takes the outcome
@@ -95,8 +108,13 @@ class HybridEstimator {
 
  protected:
   // Predicts one hypothesis's Gaussian in `mode` with this step's forcing and conditions it on
-  // the observation; returns the log-likelihood (and notes it for the numerical guards).
-  double propagate(HybridGaussian& gaussian, int mode);
+  // the observation; returns the log-likelihood (and notes it for the numerical guards) and
+  // adds the step's NIS to `fit` (s ← λ s + NIS).
+  double propagate(HybridGaussian& gaussian, int mode, double& fit);
+  // Applies the model's reset of the transition from → to (none when from = to or the model
+  // has none) with this step's input: x⁺ = R x + G u + r, P⁺ = R P Rᵀ + Q, block by block.
+  void apply_reset(HybridGaussian& gaussian, int from, int to) const;
+  bool has_reset(int from, int to) const { return model_.model.reset(from, to) != nullptr; }
   // Fills the estimate from hypotheses whose weights are normalised (they sum to 1).
   void summarise(std::span<const Hypothesis> hypotheses, double captured_mass);
 
@@ -118,7 +136,9 @@ class HybridEstimator {
   void recover(Recovery reason, const Eigen::Ref<const Eigen::VectorXd>& observation);
 
   bool fixed_size_blocks_;
+  double fit_decay_ = 0.9;                  // λ of the windowed NIS
   std::vector<BlockVector> forcing_;        // per mode and block: Bd u + cd for this step
+  std::vector<BlockVector> reset_offset_;   // per transition and block: G u + r for this step
   std::array<BlockVector, kMaxBlocks> observation_;
   Eigen::VectorXd deviation_;  // scratch for summarise()
   // Per mode, the probability that the current command's outcome is still to come (filled by

@@ -30,7 +30,8 @@ void ExactEstimator::do_step(int command) {
     visit_flagged_successors(model_.model, step, h.mode, h.pending == 1.0,
                              [&](int to, bool pending, double probability) {
                                successors_.push_back({to, h.log_weight + std::log(probability),
-                                                      pending ? 1.0 : 0.0, h.gaussian});
+                                                      pending ? 1.0 : 0.0, h.gaussian, 0, h.fit});
+                               apply_reset(successors_.back().gaussian, h.mode, to);
                              });
   if (successors_.size() > max_hypotheses_)
     throw std::length_error("exact estimator: " + std::to_string(successors_.size()) +
@@ -38,7 +39,8 @@ void ExactEstimator::do_step(int command) {
                             std::to_string(max_hypotheses_) + "; use it on short horizons only");
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) {
-    successors_[i].log_weight += propagate(successors_[i].gaussian, successors_[i].mode);
+    successors_[i].log_weight +=
+        propagate(successors_[i].gaussian, successors_[i].mode, successors_[i].fit);
     log_weights_[i] = successors_[i].log_weight;
   }
   const double total = log_sum_exp(log_weights_.data(), log_weights_.size());

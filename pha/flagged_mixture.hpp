@@ -15,11 +15,11 @@ class FlaggedMixtureEstimator : public HybridEstimator {
   int state_count() const { return 2 * model_.model.mode_count(); }
   // Starts the step: advances the clock and fills transition_.
   void begin_step(int command);
-  // Adds a component to the merge being built.
-  void add_component(double log_weight, const HybridGaussian& gaussian);
-  // Moment-matches the components added since the last merge into `merged`; returns the log of
-  // their total weight, −∞ (merged untouched) if there were none.
-  double merge_components(HybridGaussian& merged);
+  // Adds a component (with its windowed NIS) to the merge being built.
+  void add_component(double log_weight, const HybridGaussian& gaussian, double fit);
+  // Moment-matches the components added since the last merge into `merged` (their fits by
+  // weight into `fit`); returns the log of their total weight, −∞ (merged untouched) if none.
+  double merge_components(HybridGaussian& merged, double& fit);
   // Normalises next_, makes it the current states and fills the estimate.
   void finish_step();
 
@@ -33,6 +33,7 @@ class FlaggedMixtureEstimator : public HybridEstimator {
                      const Eigen::VectorXd& outcome_pending) override;
 
   std::vector<double> component_log_weights_;
+  std::vector<double> component_fits_;
   std::vector<WeightedGaussian> components_;
   std::vector<double> log_weights_;
 };

@@ -9,6 +9,7 @@ Gpb2Estimator::Gpb2Estimator(const DiscreteModel& model, bool fixed_size_blocks)
     : FlaggedMixtureEstimator(model, fixed_size_blocks) {
   filtered_.resize(static_cast<size_t>(state_count()) * model.model.mode_count());
   log_likelihoods_.resize(filtered_.size());
+  fits_.resize(filtered_.size());
 }
 
 void Gpb2Estimator::do_step(int command) {
@@ -24,7 +25,9 @@ void Gpb2Estimator::do_step(int command) {
       log_likelihoods_[pair] = impossible;
       if (!reachable) continue;
       filtered_[pair] = states_[from].gaussian;
-      log_likelihoods_[pair] = propagate(filtered_[pair], mode);
+      apply_reset(filtered_[pair], states_[from].mode, mode);
+      fits_[pair] = states_[from].fit;
+      log_likelihoods_[pair] = propagate(filtered_[pair], mode, fits_[pair]);
     }
   for (int to = 0; to < n; ++to) {
     Hypothesis& next = next_[to];
@@ -33,9 +36,9 @@ void Gpb2Estimator::do_step(int command) {
       if (transition_(from, to) > 0.0)
         add_component(states_[from].log_weight + std::log(transition_(from, to)) +
                           log_likelihoods_[pair],
-                      filtered_[pair]);
+                      filtered_[pair], fits_[pair]);
     }
-    next.log_weight = merge_components(next.gaussian);
+    next.log_weight = merge_components(next.gaussian, next.fit);
   }
   finish_step();
 }

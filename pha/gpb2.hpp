@@ -18,6 +18,7 @@ class Gpb2Estimator final : public FlaggedMixtureEstimator {
 
   std::vector<HybridGaussian> filtered_;  // [from × modes + to_mode]
   std::vector<double> log_likelihoods_;   // same index
+  std::vector<double> fits_;              // same index: windowed NIS after the step
 };
 
 }  // namespace handover

@@ -11,11 +11,12 @@ namespace handover {
 class ImmEstimator final : public FlaggedMixtureEstimator {
  public:
   explicit ImmEstimator(const DiscreteModel& model, bool fixed_size_blocks = true)
-      : FlaggedMixtureEstimator(model, fixed_size_blocks) {}
+      : FlaggedMixtureEstimator(model, fixed_size_blocks), reset_(2 * model.model.mode_count()) {}
   std::string name() const override { return "imm"; }
 
  private:
   void do_step(int command) override;
+  std::vector<HybridGaussian> reset_;  // per source state: its Gaussian through a reset
 };
 
 }  // namespace handover

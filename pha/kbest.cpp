@@ -55,12 +55,13 @@ void KBestEstimator::do_step(int command) {
                                const uint64_t recent =
                                    merge_modulus_ ? (h.recent_modes * modes + to) % merge_modulus_ : 0;
                                successors_.push_back({to, h.log_weight + std::log(probability),
-                                                      pending, h.gaussian, recent});
+                                                      pending, h.gaussian, recent, h.fit});
+                               apply_reset(successors_.back().gaussian, h.mode, to);
                              });
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) {
     Hypothesis& s = successors_[i];
-    s.log_weight += propagate(s.gaussian, s.mode);
+    s.log_weight += propagate(s.gaussian, s.mode, s.fit);
     log_weights_[i] = s.log_weight;
   }
   const double total = log_sum_exp(log_weights_.data(), log_weights_.size());
@@ -87,19 +88,21 @@ void KBestEstimator::merge_shared_histories() {
       for (size_t i = first; i < end; ++i) largest = std::max(largest, successors_[order_[i]].log_weight);
       if (std::isfinite(largest)) {
         components_.clear();
-        double weight_sum = 0.0, pending_sum = 0.0;
+        double weight_sum = 0.0, pending_sum = 0.0, fit_sum = 0.0;
         for (size_t i = first; i < end; ++i) {
           const Hypothesis& s = successors_[order_[i]];
           const double w = std::exp(s.log_weight - largest);
           components_.push_back({w, &s.gaussian});
           weight_sum += w;
           pending_sum += w * s.pending;
+          fit_sum += w * s.fit;
         }
         moment_match(components_, model_.blocks.size(), merged_);
         Hypothesis& kept = successors_[order_[first]];
         kept.gaussian = merged_;
         kept.log_weight = largest + std::log(weight_sum);
         kept.pending = pending_sum / weight_sum;
+        kept.fit = fit_sum / weight_sum;
         for (size_t i = first + 1; i < end; ++i)
           successors_[order_[i]].log_weight = -std::numeric_limits<double>::infinity();
       }

@@ -65,6 +65,92 @@ Eigen::MatrixXd read_transition(const ConfigMap& map, const std::vector<std::str
   return matrix;
 }
 
+// Grows every mode's dynamics, the noise, the prior and the resets by `extra` states (zero
+// dynamics, zero noise, the given prior variance).
+void add_states(PhaModel& model, const std::vector<std::string>& names, double prior_variance) {
+  const int n = model.state_size(), extra = static_cast<int>(names.size()), m = model.input_size();
+  auto grow = [&](Eigen::MatrixXd& a, int rows, int cols) {
+    Eigen::MatrixXd bigger = Eigen::MatrixXd::Zero(rows, cols);
+    bigger.topLeftCorner(a.rows(), a.cols()) = a;
+    a = bigger;
+  };
+  for (ModeDynamics& d : model.dynamics) {
+    grow(d.A, n + extra, n + extra);
+    grow(d.B, n + extra, m);
+    d.c.conservativeResize(n + extra);
+    d.c.tail(extra).setZero();
+  }
+  grow(model.C, model.observation_size(), n + extra);
+  grow(model.process_noise_density, n + extra, n + extra);
+  grow(model.initial_state_covariance, n + extra, n + extra);
+  model.initial_state_covariance.diagonal().tail(extra).setConstant(prior_variance);
+  model.initial_state_mean.conservativeResize(n + extra);
+  model.initial_state_mean.tail(extra).setZero();
+  for (std::optional<ModeReset>& reset : model.resets)
+    if (reset) {
+      grow(reset->R, n + extra, n + extra);
+      reset->R.diagonal().tail(extra).setOnes();
+      grow(reset->G, n + extra, m);
+      reset->r.conservativeResize(n + extra);
+      reset->r.tail(extra).setZero();
+      grow(reset->Q, n + extra, n + extra);
+    }
+  for (const std::string& name : names) model.state_names.push_back(name);
+}
+
+// The grasp as a mode-entry state (issue 17): in `both` WAM1's impedance force acts through the
+// grasp it already had, K_P1 (x_d1 − x₁) with x₁ = x − d, so both's acceleration gains K_P1 d / M.
+// The offset d = x − x₁ between WAM2's endpoint and WAM1's grip is set on entry to `both`:
+// `wam1_grip`: d⁺ = x − x_d1 + (m_obj g / K_P1) e_z + N(0, σ²), WAM1 carrying the object alone at
+// its sagged equilibrium (what the contact plant does); `coincident`: d⁺ = 0 exactly (the paper's
+// eq. 6, the hands coincide: today's model).
+void add_grasp_offset(PhaModel& model, const ConfigMap& map, const ImpedanceParameters& p,
+                      double object_mass) {
+  const std::string prior = map.text("prior");
+  if (prior != "wam1_grip" && prior != "coincident")
+    throw map.error("prior", "unknown grasp offset prior '" + prior + "'; expected wam1_grip or coincident");
+  const double sigma = prior == "coincident" ? map.number_or("sigma_m", 0.0, kNonNegative)
+                                             : map.number("sigma_m", kNonNegative);
+  map.reject_unknown_keys();
+  const int n = model.state_size();  // the offset's first index
+  add_states(model, {"grasp_dx", "grasp_dy", "grasp_dz"}, sigma * sigma);
+  const int both = 2;
+  const double both_mass = p.wam2_mass_kg + object_mass + p.wam1_mass_kg;
+  for (int i = 0; i < 3; ++i) model.dynamics[both].A(3 + i, n + i) = p.wam1_stiffness_N_per_m[i] / both_mass;
+  const int size = model.state_size(), m = model.input_size();
+  for (const int from : {0, 1}) {
+    ModeReset reset{Eigen::MatrixXd::Identity(size, size), Eigen::MatrixXd::Zero(size, m),
+                    Eigen::VectorXd::Zero(size), Eigen::MatrixXd::Zero(size, size)};
+    for (int i = 0; i < 3; ++i) {
+      reset.R(n + i, n + i) = 0.0;
+      if (prior == "wam1_grip") {
+        reset.R(n + i, i) = 1.0;    // x
+        reset.G(n + i, i) = -1.0;   // − x_d1
+      }
+      reset.Q(n + i, n + i) = sigma * sigma;
+    }
+    if (prior == "wam1_grip") reset.r(n + 2) = object_mass * p.gravity_m_per_s2 / p.wam1_stiffness_N_per_m[2];
+    model.resets[from * 3 + both] = reset;
+  }
+}
+
+// A constant force b on WAM2's endpoint (the per-trial gravity-compensation error) as a state
+// instead of process noise: every mode's acceleration gains b / M, b ~ N(0, σ²) per axis, with an
+// optional random walk.
+void add_bias_force_state(PhaModel& model, const ConfigMap& map, const ImpedanceParameters& p,
+                          double object_mass) {
+  const double sigma = map.number("sigma_N", kPositive);
+  const double walk = map.number_or("random_walk_N2_per_s", 0.0, kNonNegative);
+  map.reject_unknown_keys();
+  const int n = model.state_size();
+  add_states(model, {"bias_fx", "bias_fy", "bias_fz"}, sigma * sigma);
+  for (int mode = 0; mode < 3; ++mode) {
+    const double mass = p.wam2_mass_kg + (mode != 0 ? object_mass : 0.0) + (mode == 2 ? p.wam1_mass_kg : 0.0);
+    for (int i = 0; i < 3; ++i) model.dynamics[mode].A(3 + i, n + i) = 1.0 / mass;
+  }
+  for (int i = 0; i < 3; ++i) model.process_noise_density(n + i, n + i) = walk;
+}
+
 // Eqs. 4-6 of the paper (x_d1 in eq. 6, MODEL.md erratum), per axis, state [x, ẋ] for x,y,z.
 void build_impedance(PhaModel& model, const ConfigMap& dynamics,
                      std::optional<double> object_mass_kg) {
@@ -104,6 +190,10 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
   model.initial_state_covariance.diagonal()
       << Eigen::Vector3d::Constant(prior_position_sigma * prior_position_sigma),
       Eigen::Vector3d::Constant(prior_velocity_sigma * prior_velocity_sigma);
+  model.resets.assign(9, std::nullopt);
+  if (dynamics.has("grasp_offset")) add_grasp_offset(model, dynamics.map("grasp_offset"), p, object_mass);
+  if (dynamics.has("bias_force_state"))
+    add_bias_force_state(model, dynamics.map("bias_force_state"), p, object_mass);
 }
 
 void build_linear(PhaModel& model, const ConfigMap& dynamics) {
@@ -133,6 +223,36 @@ void build_linear(PhaModel& model, const ConfigMap& dynamics) {
   const std::vector<double> mean = dynamics.numbers("initial_state_mean", n);
   model.initial_state_mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), n);
   model.initial_state_covariance = dynamics.matrix("initial_state_covariance", n, n);
+  model.resets.assign(model.modes.size() * model.modes.size(), std::nullopt);
+  if (!dynamics.has("resets")) return;
+  // resets: {to_mode: {from: [modes] (default: every other), R, G, r, Q (defaults I, 0, 0, 0)}}
+  const ConfigMap resets = dynamics.map("resets");
+  for (const std::string& to_name : resets.keys()) {
+    const int to = index_of(model.modes, to_name);
+    if (to < 0) throw resets.error(to_name, "unknown mode '" + to_name + "'; known: " + joined(model.modes));
+    const ConfigMap entry = resets.map(to_name);
+    ModeReset reset;
+    reset.R = entry.has("R") ? entry.matrix("R", n, n) : Eigen::MatrixXd::Identity(n, n);
+    reset.G = entry.has("G") ? entry.matrix("G", n, m) : Eigen::MatrixXd::Zero(n, m);
+    reset.r = entry.has("r") ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
+                                   entry.numbers("r", n).data(), n))
+                             : Eigen::VectorXd::Zero(n);
+    reset.Q = entry.has("Q") ? entry.matrix("Q", n, n) : Eigen::MatrixXd::Zero(n, n);
+    check_symmetric(entry, "Q", reset.Q, false);
+    std::vector<std::string> from_names;
+    if (entry.has("from")) from_names = read_names(entry, "from");
+    else
+      for (const std::string& name : model.modes)
+        if (name != to_name) from_names.push_back(name);
+    for (const std::string& from_name : from_names) {
+      const int from = index_of(model.modes, from_name);
+      if (from < 0) throw entry.error("from", "unknown mode '" + from_name + "'; known: " + joined(model.modes));
+      if (from == to) throw entry.error("from", "a mode's stay keeps its state; a reset needs from ≠ to");
+      model.resets[from * model.modes.size() + to] = reset;
+    }
+    entry.reject_unknown_keys();
+  }
+  resets.reject_unknown_keys();
 }
 
 }  // namespace
@@ -180,7 +300,9 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
   dynamics.reject_unknown_keys();
   check_symmetric(dynamics, "process_noise_density", model.process_noise_density, false);
   check_symmetric(dynamics, "observation_noise", model.observation_noise, true);
-  check_symmetric(dynamics, "initial_state_covariance", model.initial_state_covariance, true);
+  // Semi-definite: a state may be known exactly (a mode-entry state before its entry); the
+  // observation noise keeps every innovation covariance definite.
+  check_symmetric(dynamics, "initial_state_covariance", model.initial_state_covariance, false);
 
   const int modes = model.mode_count();
   const ConfigMap transitions = root.map("transitions");
@@ -211,8 +333,21 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
   if (std::abs(sum - 1.0) > kRowSumTolerance)
     throw root.error("initial_mode_probabilities", "probabilities must sum to 1, they sum to " +
                                                        std::to_string(sum));
+  if (root.has("model_validity")) {
+    const ConfigMap validity = root.map("model_validity");
+    model.validity.window_steps = validity.integer_or("window_steps", 10, {1, 1e6});
+    model.validity.false_alarm_probability =
+        validity.number_or("false_alarm_probability", 1e-3, {1e-12, 0.5});
+    validity.reject_unknown_keys();
+  }
   root.reject_unknown_keys();
   return model;
+}
+
+const ModeReset* PhaModel::reset(int from, int to) const {
+  if (from == to || resets.empty()) return nullptr;
+  const std::optional<ModeReset>& r = resets[static_cast<size_t>(from) * modes.size() + to];
+  return r ? &*r : nullptr;
 }
 
 }  // namespace handover

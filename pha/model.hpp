@@ -1,8 +1,9 @@
 #pragma once
 // A probabilistic hybrid automaton (paper Sec. 4.1): named modes, each with continuous-time
 // linear dynamics ẋ = A x + B u + c, one observation model y = C x + v, Gaussian process and
-// observation noise, and mode transitions guarded by discrete commands. Loaded and validated
-// once; constant afterwards (as MuJoCo's mjModel).
+// observation noise, mode transitions guarded by discrete commands, and optional resets (jump
+// maps) x⁺ = R x + G u + r + w, w ~ N(0, Q), applied when a transition enters a mode. Loaded and
+// validated once; constant afterwards (as MuJoCo's mjModel).
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -16,6 +17,24 @@ struct ModeDynamics {
   Eigen::MatrixXd A;  // n×n
   Eigen::MatrixXd B;  // n×m
   Eigen::VectorXd c;  // n
+};
+
+// The jump map of a transition from one mode into another (hybrid automata's reset): applied to
+// the state at the start of the first step in the new mode, before that mode's prediction.
+struct ModeReset {
+  Eigen::MatrixXd R;  // n×n
+  Eigen::MatrixXd G;  // n×m, on the input held over the step
+  Eigen::VectorXd r;  // n
+  Eigen::MatrixXd Q;  // n×n, added covariance (positive semi-definite)
+};
+
+// The model-validity test every estimator runs (estimator.hpp): each hypothesis carries an
+// exponentially weighted sum of its normalised innovations squared over about `window_steps`
+// steps; the data are unexplained at a step when even the best-fitting hypothesis's sum exceeds
+// the (1 − false_alarm_probability) quantile of its distribution under the model.
+struct ModelValidity {
+  int window_steps = 10;
+  double false_alarm_probability = 1e-3;
 };
 
 struct PhaModel {
@@ -33,6 +52,9 @@ struct PhaModel {
   std::vector<Eigen::MatrixXd> transitions;
   // Per-step Markov matrix on steps without a command (identity: modes stay).
   Eigen::MatrixXd no_command_transition;
+  // resets[from * modes + to]: the jump map of the transition from → to (from ≠ to), if any.
+  std::vector<std::optional<ModeReset>> resets;
+  ModelValidity validity;
   int command_window_steps = 10;
   Eigen::VectorXd initial_mode_probabilities;
   // Prior of the continuous state before the first observation: mean and covariance.
@@ -46,6 +68,8 @@ struct PhaModel {
   int observation_size() const { return static_cast<int>(observation_columns.size()); }
   int mode_index(const std::string& name) const;     // -1 if unknown
   int command_index(const std::string& name) const;  // -1 if unknown
+  // The reset of the transition from → to, null when it keeps the state (always for from = to).
+  const ModeReset* reset(int from, int to) const;
 
   // Loads a model file. `object_mass_kg`, when given, overrides the impedance model's object
   // mass (the estimator, like the paper's, knows the object it is handed).

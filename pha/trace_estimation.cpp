@@ -77,7 +77,7 @@ std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const Estima
   auto record = [&](size_t k) {
     const EstimateStep& e = estimator.estimate();
     rows.push_back({in.times_s[k], e.map_mode, e.mode_probabilities, e.state_mean, e.captured_mass,
-                    e.recovered});
+                    e.recovered, e.model_fit, e.model_explains_data});
   };
   estimator.initialise(in.observations.col(0));
   record(0);
@@ -113,13 +113,14 @@ void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows
   out << "time,map_mode";
   for (const std::string& mode : model.modes) out << ",p_" << mode;
   for (const std::string& state : model.state_names) out << ',' << state;
-  out << ",captured_mass,recovered\n";
+  out << ",captured_mass,recovered,model_fit,model_explains_data\n";
   for (const EstimateRow& row : rows) {
     out << format_number(row.time_s) << ',' << model.modes[row.map_mode];
     for (double p : row.mode_probabilities) out << ',' << format_number(p);
     for (double x : row.state_mean) out << ',' << format_number(x);
     out << ',' << format_number(row.captured_mass) << ','
-        << (row.recovered == Recovery::none ? 0 : 1) << '\n';
+        << (row.recovered == Recovery::none ? 0 : 1) << ',' << format_number(row.model_fit) << ','
+        << (row.model_explains_data ? 1 : 0) << '\n';
   }
   file.commit();
 }

@@ -40,6 +40,8 @@ struct EstimateRow {
   Eigen::VectorXd state_mean;
   double captured_mass = 1.0;
   Recovery recovered = Recovery::none;
+  double model_fit = 0.0;          // EstimateStep::model_fit
+  bool model_explains_data = true;
 };
 
 // Initialises on the first sample, then steps once per later sample, the command of the step's
@@ -50,8 +52,10 @@ std::vector<EstimateRow> estimate_trace(HybridEstimator& estimator, const Estima
 // processes sharing the core, unlike a wall clock).
 double time_steps(HybridEstimator& estimator, const EstimatorInputs& inputs);
 
-// est.csv: time,map_mode,p_<mode>...,<state names>...,captured_mass,recovered (written
-// atomically); recovered is 1 where the step re-initialised from its observation, else 0.
+// est.csv: time,map_mode,p_<mode>...,<state names>...,captured_mass,recovered,model_fit,
+// model_explains_data (written atomically); recovered is 1 where the step re-initialised from its
+// observation, else 0; model_fit the best hypothesis's windowed NIS, model_explains_data 1 where
+// it is within the model's bound (PhaModel::validity), else 0.
 void write_estimates(const PhaModel& model, const std::vector<EstimateRow>& rows,
                      const std::string& path);
 

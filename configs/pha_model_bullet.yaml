@@ -1,0 +1,50 @@
+# WAM2's grasp-mode model for the Bullet contact plant (configs/plant_bullet.yaml): the paper's
+# automaton (configs/pha_model.yaml: eqs. 4-6 with the MODEL.md errata, Table 1) with the grasp
+# as a mode-entry state. On the contact plant WAM2 closes on an object WAM1 already carries at
+# its sagged height and the rigid grasp keeps that load sharing: there is no sag jump at the
+# grasp (docs/bullet_plant.md). So on entry to `both` the offset d between WAM2's endpoint and
+# WAM1's grip becomes a state, reset to where WAM1 carrying the object alone would hold it,
+# and `both` is recognised by its coupling (mass, stiffness, WAM1's pull when the set points
+# separate) instead of a sag jump. The endpoint and arm plants attach the object at one point
+# (the paper's eq. 6), so they keep configs/pha_model.yaml; `--plant bullet` chooses this file.
+step_s: 0.1                 # the paper's estimator step
+command_window_steps: 10    # a hand command is issued over about 1 s
+modes: [empty, WAM2, both]
+commands: [WAM1-OPEN, WAM1-CLOSE, WAM2-OPEN, WAM2-CLOSE]
+
+dynamics:
+  type: impedance           # eqs. 4-6 per axis, state [x, y, z, vx, vy, vz]
+  object_mass_kg: 2.05      # overridden by --mass
+  impedance:
+    wam1_mass_kg: 3.0
+    wam2_mass_kg: 3.0
+    wam1_stiffness_N_per_m: [500, 500, 500]
+    wam2_stiffness_N_per_m: [500, 500, 500]
+    wam1_damping_N_s_per_m: [50, 50, 50]
+    wam2_damping_N_s_per_m: [50, 50, 50]
+    gravity_m_per_s2: 9.81
+  # Tuning, not physics: the noise must cover the plant's unmodelled effects (a per-trial bias
+  # force of about 2 N, about 1 N of friction, a 3 mm encoder offset) as well as the encoders.
+  process_acceleration_density_m2_per_s3: 0.05
+  observation_noise:
+    position_sigma_m: 0.006
+    velocity_sigma_m_per_s: 0.02
+  initial_state:            # broad prior, conditioned on the first observation
+    position_sigma_m: 1.0
+    velocity_sigma_m_per_s: 1.0
+  # On entry to `both` (from empty or WAM2): d = x - x_d1 + (m_obj g / K_P1) e_z + N(0, sigma^2)
+  # per axis: WAM1's grip at its sagged equilibrium. sigma covers WAM1's own gravity-compensation
+  # error, joint friction and both arms' encoder offsets (about 1 cm at the tool).
+  grasp_offset:
+    prior: wam1_grip
+    sigma_m: 0.015
+
+# Table 1: per command, from each mode the probabilities of [empty, WAM2, both].
+transitions:
+  WAM1-OPEN:  {empty: [1.0, 0.0, 0.0], WAM2: [0.0, 1.0, 0.0], both: [0.1, 0.1, 0.8]}
+  WAM1-CLOSE: {empty: [1.0, 0.0, 0.0], WAM2: [0.1, 0.8, 0.1], both: [0.0, 0.0, 1.0]}
+  WAM2-OPEN:  {empty: [1.0, 0.0, 0.0], WAM2: [1.0, 0.0, 0.0], both: [1.0, 0.0, 0.0]}
+  WAM2-CLOSE: {empty: [0.8, 0.1, 0.1], WAM2: [0.0, 1.0, 0.0], both: [0.0, 0.0, 1.0]}
+  # no_command: steps without a command keep the mode (identity) unless given here.
+
+initial_mode_probabilities: {empty: 1.0}   # the task starts with WAM2's hand empty
