@@ -23,9 +23,13 @@ dynamics:
     wam1_damping_N_s_per_m: [50, 50, 50]
     wam2_damping_N_s_per_m: [50, 50, 50]
     gravity_m_per_s2: 9.81
-  # Tuning, not physics: the noise must cover the plant's unmodelled effects (a per-trial bias
-  # force of about 2 N, about 1 N of friction, a 3 mm encoder offset) as well as the encoders.
-  process_acceleration_density_m2_per_s3: 0.05
+  # The constant part of the unmodelled effects is a state here (bias_force_state below: the
+  # per-trial encoder offsets of about 1 cm at the tool act through the 500 N/m impedance like
+  # a constant force of a few N, and gravity-compensation errors), so the process noise only
+  # covers what varies (friction, contact): a fifth of configs/pha_model.yaml's. A large process
+  # noise penalises `both` on quiet data (its softer oscillator per unit mass spreads its
+  # prediction more) and hides the pull-away's evidence (docs/bullet_plant.md).
+  process_acceleration_density_m2_per_s3: 0.005
   observation_noise:
     position_sigma_m: 0.006
     velocity_sigma_m_per_s: 0.02
@@ -37,7 +41,10 @@ dynamics:
   # error, joint friction and both arms' encoder offsets (about 1 cm at the tool).
   grasp_offset:
     prior: wam1_grip
-    sigma_m: 0.015
+    sigma_m: 0.01
+  # A constant force on WAM2's endpoint per axis, N(0, 3 N^2) per trial, learned from the data.
+  bias_force_state:
+    sigma_N: 3.0
 
 # Table 1: per command, from each mode the probabilities of [empty, WAM2, both].
 transitions:

@@ -126,10 +126,13 @@ TEST(Resets, ZeroOffsetPriorReproducesThePaperModelsPosteriors) {
 // The offset state enters only `both`'s dynamics and is set only on entry to it.
 TEST(Resets, GraspOffsetModelHasTheEntryStateInBothOnly) {
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model_bullet.yaml", 2.05);
-  ASSERT_EQ(model.state_size(), 9);
+  ASSERT_EQ(model.state_size(), 12);  // x, v, the grasp offset d, the bias force b
   EXPECT_EQ(model.state_names[6], "grasp_dx");
-  for (int mode : {0, 1}) EXPECT_EQ(model.dynamics[mode].A.rightCols(3).norm(), 0.0);
+  EXPECT_EQ(model.state_names[9], "bias_fx");
+  for (int mode : {0, 1}) EXPECT_EQ(model.dynamics[mode].A.middleCols(6, 3).norm(), 0.0);
   EXPECT_NEAR(model.dynamics[2].A(5, 8), 500.0 / (3.0 + 2.05 + 3.0), 1e-12);
+  EXPECT_NEAR(model.dynamics[0].A(5, 11), 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(model.dynamics[2].A(5, 11), 1.0 / (3.0 + 2.05 + 3.0), 1e-12);
   const ModeReset* reset = model.reset(0, 2);
   ASSERT_NE(reset, nullptr);
   EXPECT_EQ(reset->R(8, 2), 1.0);
@@ -138,10 +141,10 @@ TEST(Resets, GraspOffsetModelHasTheEntryStateInBothOnly) {
   EXPECT_NEAR(reset->r(8), 2.05 * 9.81 / 500.0, 1e-12);
   EXPECT_EQ(model.reset(2, 0), nullptr);
   EXPECT_EQ(model.reset(2, 2), nullptr);
-  // Three axis blocks of [x, v, d]: the block structure is kept.
+  // Three axis blocks of [x, v, d, b]: the block structure is kept.
   const DiscreteModel discrete = discretise(model);
   ASSERT_EQ(discrete.blocks.size(), 3u);
-  EXPECT_EQ(discrete.blocks[2].states, (std::vector<int>{2, 5, 8}));
+  EXPECT_EQ(discrete.blocks[2].states, (std::vector<int>{2, 5, 8, 11}));
 }
 
 // Equilibrium at the grasp: WAM1 carrying the object at its sag, WAM2 at its set point. The
