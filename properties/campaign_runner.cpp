@@ -255,8 +255,24 @@ CampaignPlan plan_campaign(const CampaignOptions& options) {
                       format_percent(options.confidence) + " confidence)"};
 }
 
+TrialFunction recording_errors(TrialFunction run_trial) {
+  return [run_trial = std::move(run_trial)](uint64_t index) {
+    try {
+      return run_trial(index);
+    } catch (const std::exception& error) {
+      TrialOutcome outcome;
+      outcome.details = {{"error", error.what()}};
+      return outcome;
+    }
+  };
+}
+
+bool is_error(const TrialOutcome& outcome) {
+  return outcome.details.is_object() && outcome.details.contains("error");
+}
+
 CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction& run_trial) {
-  ThreadTrialExecutor executor(options.threads, run_trial);
+  ThreadTrialExecutor executor(options.threads, recording_errors(run_trial));
   return run_campaign(options, executor);
 }
 
@@ -300,6 +316,14 @@ CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& exec
   state.finish();
 
   summary.properties = estimate_properties(state.records(), summary.trials, options.confidence);
+  for (const auto& [index, record] : state.records()) {
+    if (index >= summary.trials || !is_error(record.outcome)) continue;
+    const nlohmann::json& details = record.outcome.details;
+    summary.errors.push_back({index, details["error"].is_string() ? details["error"].get<std::string>() : details["error"].dump(),
+                              details.contains("reproduce") && details["reproduce"].is_string()
+                                  ? details["reproduce"].get<std::string>()
+                                  : std::string()});
+  }
   summary.timing = state.timing();
   write_json_atomically(directory / "summary.json", summary.to_json());
   write_json_atomically(directory / "timing.json", timing_to_json(summary.timing));
@@ -321,6 +345,16 @@ nlohmann::json CampaignSummary::to_json() const {
                           {"confidence", confidence},
                           {"trials", trials},
                           {"properties", properties_json}};
+  if (!errors.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const TrialError& e : errors) {
+      nlohmann::json entry = {{"trial", e.index}, {"error", e.message}};
+      if (!e.reproduce.empty()) entry["reproduce"] = e.reproduce;
+      list.push_back(entry);
+    }
+    value["errored_trials"] = errors.size();
+    value["errors"] = list;
+  }
   if (sequential) {
     value["sequential"] = {{"property", sequential->property},
                            {"threshold", sequential->test.threshold},
@@ -358,6 +392,14 @@ std::string CampaignSummary::BriefReport() const {
     report << "Sequential test on '" << sequential->property
            << "': " << to_string(sequential->decision) << " after " << sequential->trials
            << " trials\n";
+  }
+  if (!errors.empty()) {
+    report << errors.size() << " trial" << (errors.size() == 1 ? "" : "s")
+           << " threw (recorded as errors, no verdicts):\n";
+    for (const TrialError& e : errors) {
+      report << "  trial " << e.index << ": " << e.message << "\n";
+      if (!e.reproduce.empty()) report << "    reproduce: " << e.reproduce << "\n";
+    }
   }
   std::snprintf(line, sizeof line,
                 "Timing: %.3g s wall, %.3g trials/s, trial mean %.3g s, max %.3g s "

@@ -87,6 +87,20 @@ struct CampaignTiming {
   double max_trial_time_s = 0.0;
 };
 
+// A trial that threw: recorded, not fatal (its outcome's details hold `error` and, when the
+// trial function knows one, `reproduce`: a command line that reruns it).
+struct TrialError {
+  uint64_t index = 0;
+  std::string message;
+  std::string reproduce;
+};
+
+// Wraps a trial function so that a trial that throws std::exception returns an outcome with no
+// verdicts and details {"error": what()} instead: the campaign records it and goes on.
+TrialFunction recording_errors(TrialFunction run_trial);
+// Whether a trial record is one of those.
+bool is_error(const TrialOutcome& outcome);
+
 struct CampaignSummary {
   std::string fingerprint;
   CampaignPlan plan;
@@ -94,6 +108,7 @@ struct CampaignSummary {
   uint64_t trials = 0;                       // trials the estimates use
   std::vector<PropertyEstimate> properties;  // sorted by property name
   std::optional<SequentialOutcome> sequential;
+  std::vector<TrialError> errors;  // trials (of those the estimates use) that threw, by index
   CampaignTiming timing;
 
   // The content of summary.json: everything but the timing.
@@ -102,12 +117,14 @@ struct CampaignSummary {
   std::string BriefReport() const;
 };
 
-// Runs (or resumes) the campaign and writes the output directory. A trial that throws stops
-// the campaign with std::runtime_error naming the trial; the trials finished so far stay in
-// the log, so a rerun resumes from there.
+// Runs (or resumes) the campaign and writes the output directory. A trial that throws is
+// recorded as an error (recording_errors: its message in trials.jsonl, summary.json's `errors`
+// and the brief report) and the campaign goes on; its verdicts are missing, so the estimates
+// count the trials that finished. A resume keeps errored trials as they were recorded.
 CampaignSummary run_campaign(const CampaignOptions& options, const TrialFunction& run_trial);
 // The same with the trials run by `executor` (MPI ranks, say) rather than this process's
-// threads; `options.threads` is then the executor's business.
+// threads; `options.threads` is then the executor's business (give it a trial function wrapped
+// in recording_errors for the same behaviour; an executor that throws still stops the campaign).
 CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& executor);
 
 }  // namespace handover

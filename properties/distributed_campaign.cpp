@@ -46,7 +46,7 @@ CampaignProcesses::~CampaignProcesses() {
 
 std::optional<CampaignSummary> CampaignProcesses::run(const CampaignOptions& options,
                                                       const TrialFunction& run_trial) const {
-  ThreadTrialExecutor local(options.threads, run_trial);
+  ThreadTrialExecutor local(options.threads, recording_errors(run_trial));  // a throw is recorded
   if (size_ == 1) return run_campaign(options, local);
   if (rank_ != 0) {
     serve_trials(local);

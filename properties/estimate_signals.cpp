@@ -151,12 +151,18 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
   const bool has_recovered =
       std::find(csv.header.begin(), csv.header.end(), "recovered") != csv.header.end();
   const int recovered_column = has_recovered ? csv.column("recovered") : -1;
+  auto column_or_none = [&](const char* name) {
+    return std::find(csv.header.begin(), csv.header.end(), name) != csv.header.end() ? csv.column(name) : -1;
+  };
+  const int fit_column = column_or_none("model_fit");
+  const int explains_column = column_or_none("model_explains_data");
   std::vector<std::pair<std::string, int>> numeric_columns;
   for (int c = 0; c < static_cast<int>(csv.header.size()); ++c) {
     if (c == time_column || c == map_column) continue;
     const std::string& name = csv.header[c];
     const bool keeps_name =
-        c == captured_column || c == recovered_column || starts_with(name, kProbabilityPrefix);
+        c == captured_column || c == recovered_column || c == fit_column || c == explains_column ||
+        starts_with(name, kProbabilityPrefix);
     numeric_columns.emplace_back(keeps_name ? name : kStatePrefix + name, c);
   }
   add_map_mode(std::move(map_modes), table);
@@ -171,6 +177,7 @@ void add_estimate_signals(const std::string& estimates_path, SignalTable* table)
 
 bool is_estimate_signal(std::string_view name) {
   return name == "map_mode" || name == "captured_mass" || name == "recovered" ||
+         name == "model_fit" || name == "model_explains_data" ||
          name == "estimate_error" || starts_with(name, "nees") || starts_with(name, "cov_") ||
          starts_with(name, kProbabilityPrefix) || starts_with(name, kStatePrefix);
 }

@@ -104,6 +104,7 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
                      {"parameters", parameters},
                      {"task_outcome", std::string(to_string(task_outcome))},
                      {"map_error_percent", score.map_error_percent},
+                     {"decision", result.run.decision_reason},
                      {"robustness", robustness}};
   if (physical && !physical->transferred)
     outcome.details["physical_failure"] = {{"failure", physical->failure},
@@ -117,9 +118,15 @@ TrialOutcome HandoverCampaign::operator()(uint64_t trial,
   HandoverTrial result;
   try {
     result = run(trial, parameters);
-  } catch (const std::exception& error) {  // a plant or estimator that gave up: say how to rerun it
-    throw std::runtime_error(std::string(error.what()) +
-                             "; reproduce: " + reproduce_command(config_, trial, parameters));
+  } catch (const std::exception& error) {
+    // A plant or estimator that gave up: recorded as an error (no verdicts), with how to rerun
+    // it; the campaign goes on (campaign_runner.hpp).
+    TrialOutcome errored;
+    errored.details = {{"scenario", config_.scenarios[trial % config_.scenarios.size()]},
+                       {"parameters", parameters},
+                       {"error", error.what()},
+                       {"reproduce", reproduce_command(config_, trial, parameters)}};
+    return errored;
   }
   if (any_requirement_failed(result.outcome) && !failure_directory.empty()) {
     std::filesystem::create_directories(failure_directory);

@@ -36,6 +36,8 @@ void add_estimate_columns(Trace& trace, const PhaModel& model, const std::vector
   for (int m = 0; m < model.mode_count(); ++m) add([m](const EstimateRow& r) { return r.mode_probabilities[m]; });
   for (int i = 0; i < model.state_size(); ++i) add([i](const EstimateRow& r) { return r.state_mean[i]; });
   add([](const EstimateRow& r) { return r.captured_mass; });
+  add([](const EstimateRow& r) { return r.model_fit; });
+  add([](const EstimateRow& r) { return r.model_explains_data ? 1.0 : 0.0; });
   auto add_entry = [&](size_t i, size_t j) {
     std::vector<double> values;
     for (const Eigen::MatrixXd& covariance : covariances) values.push_back(covariance(i, j));
@@ -83,6 +85,8 @@ std::vector<std::string> online_trial_columns(const PhaModel& model) {
   for (const std::string& mode : model.modes) names.push_back("p_" + mode);
   for (const std::string& state : model.state_names) names.push_back("est_" + state);
   names.push_back("captured_mass");
+  names.push_back("model_fit");
+  names.push_back("model_explains_data");
   const std::vector<std::string>& states = model.state_names;
   for (const auto& [p, v] : covariance_blocks(model))
     for (const auto& [i, j] : {std::pair{p, p}, std::pair{p, v}, std::pair{v, v}})
@@ -145,7 +149,8 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   };
   auto after_estimate = [&](double time_s) {
     const EstimateStep& e = estimator->estimate();
-    trial.estimates.push_back({time_s, e.map_mode, e.mode_probabilities, e.state_mean, e.captured_mass});
+    trial.estimates.push_back({time_s, e.map_mode, e.mode_probabilities, e.state_mean, e.captured_mass,
+                               e.recovered, e.model_fit, e.model_explains_data});
     covariances.push_back(e.state_covariance);
     executive.update(time_s, e, task);
     if (delayed) delay_commands(task, options.command_delay_s, acted);  // the plan may have changed
@@ -181,6 +186,8 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   add_estimate_columns(trace, model, trial.estimates, covariances, phases);
   if (trace.has_true_mode()) trial.outcome = classify_outcome(trace);
   trial.decided_at_s = executive.decided_at_s();
+  trial.decision_reason = executive.decision_reason();
+  trial.aborted_unexplained = executive.aborted_unexplained();
   return trial;
 }
 

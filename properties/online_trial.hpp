@@ -52,10 +52,12 @@ struct OnlineTrial {
   // None when the plant knows no true mode (a replayed hardware recording).
   std::optional<TaskOutcome> outcome;
   std::optional<double> decided_at_s;
+  std::string decision_reason;       // TaskExecutive::decision_reason()
+  bool aborted_unexplained = false;  // the executive aborted: no hypothesis explained the data
 };
 
 // The columns a trial appends to the plant's: map_mode_index, p_<mode>..., est_<state>...,
-// captured_mass, executive_phase.
+// captured_mass, model_fit, model_explains_data, cov_..., executive_phase.
 std::vector<std::string> online_trial_columns(const PhaModel& model);
 
 // Which of a plant's extra columns a trial records, and under what names. A plant column named

@@ -1,6 +1,7 @@
 #include "properties/task_executive.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace handover {
 namespace {
@@ -57,24 +58,47 @@ void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& ta
     hold(time_s, task);
   }
   if (phase_ != ExecutivePhase::waiting) return;
+  char text[200];
+  // No hypothesis explains what WAM2 observes: the estimate's probabilities mean nothing, so
+  // neither delivering nor backing away is known to be safe. Abort (WAM2 lets go where it is).
+  if (!estimate.model_explains_data) {
+    std::snprintf(text, sizeof text,
+                  "aborted: the model explains no recent observation (windowed NIS %.1f > %.1f)",
+                  estimate.model_fit, estimate.model_fit_threshold);
+    reason_ = text;
+    aborted_unexplained_ = true;
+    abort(time_s, task);
+    phase_ = ExecutivePhase::aborting;
+    decided_at_s_ = time_s;
+    return;
+  }
   const Eigen::VectorXd& p = estimate.mode_probabilities;
   const bool timed_out = time_s >= options_.decision_time_s + options_.decision_timeout_s - kTimeTolerance_s;
   auto decided = [&](GraspMode mode) {
     const int m = static_cast<int>(mode);
     return p[m] >= options_.probability_threshold || (timed_out && estimate.map_mode == m);
   };
+  GraspMode chosen;
   if (decided(GraspMode::WAM2)) {
     deliver(time_s, task);
     phase_ = ExecutivePhase::delivering;
+    chosen = GraspMode::WAM2;
   } else if (decided(GraspMode::both)) {
     abort(time_s, task);
     phase_ = ExecutivePhase::aborting;
+    chosen = GraspMode::both;
   } else if (decided(GraspMode::empty)) {
     retreat(time_s, task);
     phase_ = ExecutivePhase::retreating;
+    chosen = GraspMode::empty;
   } else {
     return;
   }
+  const int m = static_cast<int>(chosen);
+  std::snprintf(text, sizeof text, "%s: p(%s) = %.3f%s", to_string(phase_).data(),
+                std::string(to_string(chosen)).c_str(), p[m],
+                p[m] >= options_.probability_threshold ? "" : " (timed out: the MAP mode)");
+  reason_ = text;
   decided_at_s_ = time_s;
 }
 

@@ -3,6 +3,7 @@
 // grasp-mode estimate allows (paper Sec. 5: "the manipulator receiving the object cannot move
 // away until it is certain that the manipulator passing the object has released").
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "core/task.hpp"
@@ -30,6 +31,11 @@ class TaskExecutive {
   void update(double time_s, const EstimateStep& estimate, Task& task);
   ExecutivePhase phase() const { return phase_; }
   std::optional<double> decided_at_s() const { return decided_at_s_; }
+  // Why the executive decided as it did, in words ("" before a decision): the estimate it
+  // trusted, a timeout, or that no hypothesis explained the observations (then it aborts).
+  const std::string& decision_reason() const { return reason_; }
+  // Whether it aborted because the model explained no recent observation.
+  bool aborted_unexplained() const { return aborted_unexplained_; }
 
  private:
   void hold(double time_s, Task& task);
@@ -43,6 +49,8 @@ class TaskExecutive {
   double step_s_;
   ExecutivePhase phase_ = ExecutivePhase::scripted;
   std::optional<double> decided_at_s_;
+  std::string reason_;
+  bool aborted_unexplained_ = false;
 };
 
 }  // namespace handover

@@ -72,7 +72,7 @@ void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) 
   };
   const std::string plant_name = root.text_or("plant", "endpoint");
   const std::string task = file_or("task", shipped_config("task.yaml"));
-  const std::string model = file_or("model", shipped_config("pha_model.yaml"));
+  const std::string model = file_or("model", shipped_model(plant_name));
   std::optional<PlantChoice> plant;
   try {
     plant = make_plant(plant_name, file_or("plant_config", ""));
@@ -127,7 +127,7 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
 void report_map_error(const std::vector<TrialRecord>& records, uint64_t trials, double confidence) {
   std::map<std::string, std::vector<double>> errors;
   for (const TrialRecord& record : records)
-    if (record.index < trials)
+    if (record.index < trials && !is_error(record.outcome))
       errors[record.outcome.details["scenario"].get<std::string>()].push_back(
           record.outcome.details["map_error_percent"].get<double>());
   std::cout << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
@@ -162,8 +162,16 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
   const std::vector<TrialRecord> records = recover_trial_log(o.output + "/trials.jsonl");
   report_map_error(records, summary->trials, campaign.config().confidence);
   const auto counterexample = worst_counterexample(campaign, records, campaign.config().shrink);
+  // Trials that threw were recorded and listed (BriefReport); the campaign still fails.
+  auto fail_on_errors = [&] {
+    if (!summary->errors.empty())
+      throw std::runtime_error(std::to_string(summary->errors.size()) + " of " +
+                               std::to_string(summary->trials) +
+                               " trials threw (listed above and in " + o.output + "/summary.json)");
+  };
   if (!counterexample) {
-    std::cout << "No trial failed.\n";
+    std::cout << (summary->errors.empty() ? "No trial failed.\n" : "No finished trial failed.\n");
+    fail_on_errors();
     return;
   }
   AtomicFile file(o.output + "/counterexample.json");
@@ -177,6 +185,7 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
     std::cout << ' ' << name << '=' << value;
   std::cout << "\nReproduce: " << counterexample->reproduce << "\nFailing traces in " << failures
             << "/, details in " << o.output << "/counterexample.json.\n";
+  fail_on_errors();
 }
 
 }  // namespace

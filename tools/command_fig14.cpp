@@ -50,7 +50,7 @@ void add_fig14_command(CLI::App& app) {
   auto plant_name = std::make_shared<std::string>("endpoint");
   auto plant_config = std::make_shared<std::string>();
   auto task_path = std::make_shared<std::string>(shipped_config("task.yaml"));
-  auto model_path = std::make_shared<std::string>(shipped_config("pha_model.yaml"));
+  auto model_path = std::make_shared<std::string>();  // default: shipped_model(plant)
   CLI::App* command = app.add_subcommand(
       "fig14", "Reproduce Fig. 14: MAP error percentage per scenario and object mass");
   command->add_option("--trials", options->trials, "Trials per scenario and mass")
@@ -78,11 +78,14 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("--plant", *plant_name, "Plant: endpoint, or arm (two WAM4 arms: use --task configs/task_arm.yaml)")->capture_default_str();
   command->add_option("--config", *plant_config, "Plant config YAML");
   command->add_option("--task", *task_path, "Task and scenarios YAML")->capture_default_str();
-  command->add_option("--model", *model_path, "PHA model YAML")->capture_default_str();
+  command->add_option("--model", *model_path,
+                      "PHA model YAML (default: configs/pha_model_bullet.yaml on the bullet plant, "
+                      "configs/pha_model.yaml on the others)");
   command->add_option("-o,--output", *output, "JSON file for the table and per-trial values")
       ->required();
   command->callback([=] {
     check_writable(*output);
+    if (model_path->empty()) *model_path = shipped_model(*plant_name);
     const TaskConfig tasks = TaskConfig::load(*task_path);
     const PlantChoice choice = make_plant(*plant_name, *plant_config);
     if (options->estimator == "all") {

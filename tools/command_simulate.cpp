@@ -23,7 +23,7 @@ struct SimulateOptions {
   std::string plant = "endpoint";
   std::string config;
   std::string task = shipped_config("task.yaml");
-  std::string model = shipped_config("pha_model.yaml");
+  std::string model;  // default: shipped_model(plant)
   std::string policy;
   int k = 20;
   std::string output;
@@ -64,6 +64,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
        << worst_error * 100.0 << " cm (at " << worst_time
        << " s). The " << to_string(task.executive.policy) << " task executive "
        << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s) : std::string("never decided"))
+       << (trial.decision_reason.empty() ? std::string() : " (" + trial.decision_reason + ")")
        << "; task outcome: " << (trial.outcome ? to_string(*trial.outcome) : "unknown (no true mode)") << ".";
   if (!trial.renamed_plant_columns.empty())
     text << " The replayed trace's own estimate (" << trial.renamed_plant_columns.size()
@@ -101,8 +102,9 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--config", options->config,
                       "Plant config YAML (default: the shipped configs/plant_<plant>.yaml)");
   command->add_option("--task", options->task, "Task and scenarios YAML")->capture_default_str();
-  command->add_option("--model", options->model, "PHA model YAML of the estimator in the loop")
-      ->capture_default_str();
+  command->add_option("--model", options->model,
+                      "PHA model YAML of the estimator in the loop (default: configs/pha_model_bullet.yaml "
+                      "on the bullet plant, configs/pha_model.yaml on the others)");
   command->add_option("--k", options->k, "Mode trajectories kept by the k-best estimator")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -125,6 +127,7 @@ void add_simulate_command(CLI::App& app) {
     if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);
     // The estimator, like the paper's, knows the mass of the object it is handed.
+    if (options->model.empty()) options->model = shipped_model(options->plant);
     const DiscreteModel model = discretise(PhaModel::load(options->model, options->mass_kg));
     OnlineTrialOptions trial_options;
     trial_options.estimator_options.k = options->k;

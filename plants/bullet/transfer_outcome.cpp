@@ -73,8 +73,15 @@ TransferOutcome never_grasped(const Trace& trace, const Columns& column, double 
 
 TransferOutcome transfer_outcome(const Trace& trace, double gravity_m_per_s2,
                                  double normal_force_threshold_N) {
-  const size_t release = first_row_of(trace, HandCommand::WAM2_OPEN);
-  const size_t last = release - 1;  // the row before WAM2 is told to let go
+  if (trace.samples.size() < 2) throw std::invalid_argument("transfer outcome: the trace has fewer than two samples");
+  // Every executive branch: the script's or a late delivery's WAM2-OPEN, an abort's WAM2-OPEN
+  // where WAM2 stands, or none (WAM2 backed away believing its hand empty, or never decided):
+  // then the verdict is taken at the end of the run.
+  const auto opens = std::find_if(trace.samples.begin() + 1, trace.samples.end(),
+                                  [](const TraceSample& s) { return s.command == HandCommand::WAM2_OPEN; });
+  const size_t release = opens == trace.samples.end() ? trace.samples.size()
+                                                      : static_cast<size_t>(opens - trace.samples.begin());
+  const size_t last = release - 1;  // the row before WAM2 is told to let go (or the last row)
   const bool ever_both =
       std::any_of(trace.samples.begin(), trace.samples.begin() + static_cast<long>(release),
                   [](const TraceSample& s) { return s.mode == GraspMode::both; });

@@ -9,7 +9,8 @@ namespace handover {
 
 // `trace` is a Bullet plant trace (its extra columns) whose commands include WAM2-CLOSE and
 // WAM2-OPEN: the verdict is taken just before WAM2-OPEN's window opens, as the trace records it
-// (an executive may have moved it from the task file's time). Failures: "missed" (WAM2 closed
+// (an executive may have moved it from the task file's time, or added it to abort), or at the
+// run's last sample when there is none (an executive that backed away). Failures: "missed" (WAM2 closed
 // beside the object), "dropped" (it left WAM1's hand before WAM2 closed), "stuck", "slipped".
 // A hand carries the object when its pads press with more than `normal_force_threshold_N`.
 TransferOutcome transfer_outcome(const Trace& trace, double gravity_m_per_s2,

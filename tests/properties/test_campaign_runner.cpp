@@ -168,31 +168,39 @@ TEST(CampaignRunner, SequentialResumeGivesTheSameSummary) {
   EXPECT_EQ(read_text_file(resumed + "/summary.json"), read_text_file(directory.file("clean/summary.json")));
 }
 
-TEST(CampaignRunner, AFailingTrialIsNamedAndFinishedTrialsAreKept) {
+// A trial that throws is recorded as an error, not fatal: the campaign finishes the others,
+// lists it in summary.json with its message, counts only the finished trials' verdicts, and a
+// resume keeps the errored trial as recorded.
+TEST(CampaignRunner, AThrowingTrialIsRecordedAndTheCampaignGoesOn) {
   testing::TempDir directory;
   const std::string output = directory.file("out");
-  EXPECT_THROW(
-      {
-        try {
-          run_campaign(fixed_options(output, 10, 1), [](uint64_t index) {
-            if (index == 7) throw std::runtime_error("simulator diverged");
-            return synthetic_trial(index);
-          });
-        } catch (const std::runtime_error& error) {
-          EXPECT_STREQ(error.what(), "trial 7: simulator diverged");
-          throw;
-        }
-      },
-      std::runtime_error);
-  EXPECT_FALSE(std::filesystem::exists(output + "/summary.json"));
-  const size_t finished = recover_trial_log(output + "/trials.jsonl").size();
-  EXPECT_LT(finished, 10u);
+  auto throwing = [](uint64_t index) {
+    if (index == 7) throw std::runtime_error("simulator diverged");
+    return synthetic_trial(index);
+  };
+  const CampaignSummary summary = run_campaign(fixed_options(output, 10, 1), throwing);
+  ASSERT_EQ(summary.errors.size(), 1u);
+  EXPECT_EQ(summary.errors[0].index, 7u);
+  EXPECT_EQ(summary.errors[0].message, "simulator diverged");
+  EXPECT_NE(summary.BriefReport().find("1 trial threw"), std::string::npos) << summary.BriefReport();
+  EXPECT_NE(summary.BriefReport().find("trial 7: simulator diverged"), std::string::npos);
+  for (const PropertyEstimate& estimate : summary.properties) EXPECT_EQ(estimate.trials, 9u) << estimate.property;
+  const auto records = recover_trial_log(output + "/trials.jsonl");
+  ASSERT_EQ(records.size(), 10u);
+  EXPECT_TRUE(is_error(records[7].outcome));
+  EXPECT_EQ(records[7].outcome.details["error"], "simulator diverged");
+  const nlohmann::json written = nlohmann::json::parse(read_text_file(output + "/summary.json"));
+  EXPECT_EQ(written["errored_trials"], 1);
+  EXPECT_EQ(written["errors"][0]["trial"], 7);
+  // A resume runs nothing again and gives the same summary.
   std::atomic<size_t> calls = 0;
-  run_campaign(fixed_options(output, 10, 1), [&](uint64_t index) {
+  const CampaignSummary resumed = run_campaign(fixed_options(output, 10, 1), [&](uint64_t index) {
     ++calls;
     return synthetic_trial(index);
   });
-  EXPECT_EQ(calls, 10 - finished);
+  EXPECT_EQ(calls, 0u);
+  EXPECT_EQ(resumed.errors.size(), 1u);
+  EXPECT_EQ(read_text_file(output + "/summary.json"), written.dump(2) + "\n");
 }
 
 // Hands every batch's trials back in reverse order, each through its trials.jsonl line, as the

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "pha/kbest.hpp"
+#include "core/shipped_config.hpp"
+#include "plants/bullet/bullet_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 #include "plants/replay/trace_plant.hpp"
 #include "properties/estimate_signals.hpp"
@@ -195,6 +197,34 @@ TEST_F(OnlineTrialTest, ReplayingATrialsTraceReproducesItsEstimate) {
       }
     }
     EXPECT_EQ(replayed.outcome, original.outcome);
+  }
+}
+
+// The executive on the Bullet contact plant with its own model (configs/pha_model_bullet.yaml):
+// the physical outcome reads every branch the executive takes: an abort (WAM2-OPEN where WAM2
+// stands, stuck), a delivery (transfer) and a back-away with no WAM2-OPEN at all (missed).
+TEST(OnlineTrialBullet, ThePhysicalOutcomeReadsEveryExecutiveBranch) {
+  const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
+  const TaskConfig tasks = TaskConfig::load(kConfigDir + "/task_bullet.yaml");
+  ASSERT_EQ(shipped_model("bullet"), shipped_config("pha_model_bullet.yaml"));
+  const DiscreteModel model = discretise(PhaModel::load(shipped_model("bullet"), 2.05));
+  for (const auto& [scenario, phase, transferred] :
+       {std::tuple{"stuck", ExecutivePhase::aborting, false},
+        std::tuple{"transfer", ExecutivePhase::delivering, true},
+        std::tuple{"missed", ExecutivePhase::retreating, false}}) {
+    Task task = tasks.task(scenario);
+    task.executive.policy = ExecutiveOptions::Policy::estimate_driven;
+    const OnlineTrial trial = run_online_trial(plant, plant.config().arms.sample_period_s, task,
+                                               model, {2.05, 1, 0}, {});
+    const int phase_column = trial.trace.extra_column("executive_phase");
+    ASSERT_GE(phase_column, 0);
+    EXPECT_EQ(static_cast<ExecutivePhase>(std::lround(trial.trace.extra(trial.trace.samples.size() - 1, phase_column))),
+              phase) << scenario << ": " << trial.decision_reason;
+    const std::optional<TransferOutcome> outcome = plant.physical_outcome(trial.trace);
+    ASSERT_TRUE(outcome) << scenario;
+    EXPECT_EQ(outcome->transferred, transferred) << scenario << ": " << outcome->failure << ": " << outcome->cause;
+    EXPECT_NE(*trial.outcome, TaskOutcome::unsafe) << scenario;
+    EXPECT_FALSE(trial.decision_reason.empty()) << scenario;
   }
 }
 

@@ -71,6 +71,29 @@ TEST_F(Executive, AbortsOnBothFromTheNextSample) {
   EXPECT_EQ(task.wam2.sample(60.0).position_m, scripted.executive.wam2_retreat_m);
 }
 
+// Data no hypothesis explains (the model-validity alarm): whatever the probabilities say, the
+// executive takes the safe branch and says why.
+TEST_F(Executive, AbortsWhenTheModelExplainsNoRecentObservation) {
+  TaskExecutive executive(scripted, 0.1);
+  EstimateStep confident_but_unexplained = believing(0.0, 0.99, 0.01);
+  confident_but_unexplained.model_explains_data = false;
+  confident_but_unexplained.model_fit = 412.0;
+  confident_but_unexplained.model_fit_threshold = 97.5;
+  executive.update(46.0, confident_but_unexplained, task);
+  EXPECT_EQ(executive.phase(), ExecutivePhase::aborting);
+  EXPECT_TRUE(executive.aborted_unexplained());
+  EXPECT_EQ(task.command_at(46.1), HandCommand::WAM2_OPEN);
+  EXPECT_EQ(executive.decision_reason(),
+            "aborted: the model explains no recent observation (windowed NIS 412.0 > 97.5)");
+}
+
+TEST_F(Executive, SaysWhyItDecided) {
+  TaskExecutive executive(scripted, 0.1);
+  executive.update(46.0, believing(0.02, 0.96, 0.02), task);
+  EXPECT_EQ(executive.decision_reason(), "delivering: p(WAM2) = 0.960");
+  EXPECT_FALSE(executive.aborted_unexplained());
+}
+
 TEST_F(Executive, TimeoutDecidesByTheMapMode) {
   TaskExecutive executive(scripted, 0.1);
   for (double t = 46.0; t < 49.95; t += 0.1) executive.update(t, believing(0.6, 0.4, 0.0), task);
