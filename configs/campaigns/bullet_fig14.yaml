@@ -10,7 +10,7 @@ seed: 1
 plant: bullet
 plant_config: ../plant_bullet.yaml
 task: ../task_bullet.yaml
-model: ../pha_model.yaml
+model: ../pha_model_bullet.yaml
 scenarios: [transfer, missed, stuck, slipped]
 masses_kg: [0.550, 1.175, 2.050]
 trials: 20
