@@ -62,9 +62,13 @@ void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& ta
   // No hypothesis explains what WAM2 observes: the estimate's probabilities mean nothing, so
   // neither delivering nor backing away is known to be safe. Abort (WAM2 lets go where it is).
   if (!estimate.model_explains_data) {
+    const int map = estimate.map_mode;
     std::snprintf(text, sizeof text,
-                  "aborted: the model explains no recent observation (windowed NIS %.1f > %.1f)",
-                  estimate.model_fit, estimate.model_fit_threshold);
+                  "aborted: the model explains no recent observation (windowed NIS %.1f > %.1f; "
+                  "MAP %s, p = %.3f)",
+                  estimate.model_fit, estimate.model_fit_threshold,
+                  std::string(to_string(static_cast<GraspMode>(map))).c_str(),
+                  estimate.mode_probabilities[map]);
     reason_ = text;
     aborted_unexplained_ = true;
     abort(time_s, task);

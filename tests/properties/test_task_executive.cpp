@@ -84,7 +84,8 @@ TEST_F(Executive, AbortsWhenTheModelExplainsNoRecentObservation) {
   EXPECT_TRUE(executive.aborted_unexplained());
   EXPECT_EQ(task.command_at(46.1), HandCommand::WAM2_OPEN);
   EXPECT_EQ(executive.decision_reason(),
-            "aborted: the model explains no recent observation (windowed NIS 412.0 > 97.5)");
+            "aborted: the model explains no recent observation (windowed NIS 412.0 > 97.5; MAP "
+            "WAM2, p = 0.990)");
 }
 
 TEST_F(Executive, SaysWhyItDecided) {
