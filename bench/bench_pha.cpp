@@ -2,10 +2,12 @@
 // one discretisation, and Fig. 14 with 100 trials.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "pha/kbest.hpp"
 #include "pha/trace_estimation.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
-#include "properties/fig14.hpp"
+#include "properties/fig14_campaign.hpp"
 
 namespace handover {
 namespace {
@@ -72,7 +74,10 @@ void BM_Fig14_100Trials(benchmark::State& state) {
   options.threads = 1;
   for (auto _ : state)
     benchmark::DoNotOptimize(
-        run_fig14(plant, 0.1, tasks, kConfigDir + "/pha_model.yaml", options).cells.size());
+        run_fig14_afresh(
+            plant, 0.1, tasks, kConfigDir + "/pha_model.yaml", options,
+            (std::filesystem::temp_directory_path() / "handover_bench_pha_fig14").string())
+            .cells.size());
 }
 BENCHMARK(BM_Fig14_100Trials)->Unit(benchmark::kMillisecond)->Iterations(3);
 

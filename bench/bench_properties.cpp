@@ -3,6 +3,7 @@
 // the Fig. 14 campaign (configs/campaigns/fig14.yaml's cells on the endpoint plant, one thread).
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,7 +11,7 @@
 #include "core/random.hpp"
 #include "core/shipped_config.hpp"
 #include "plants/plant_factory.hpp"
-#include "properties/fig14.hpp"
+#include "properties/fig14_campaign.hpp"
 #include "stl/robustness.hpp"
 
 namespace handover {
@@ -66,7 +67,11 @@ BENCHMARK_CAPTURE(evaluate_formula, hand_over,
                               "map_mode == both)"))
     ->Unit(benchmark::kMillisecond);
 
-// Fig. 14's 3 scenarios × 3 masses, `trials` per cell, one thread: items are trials.
+// Fig. 14's 3 scenarios × 3 masses, `trials` per cell, one thread, through the campaign engine
+// (trial log included): items are trials.
+const std::string kFig14Directory =
+    (std::filesystem::temp_directory_path() / "handover_bench_fig14").string();
+
 void fig14_campaign(benchmark::State& state) {
   const PlantChoice plant = make_plant("endpoint", "");
   const TaskConfig tasks = TaskConfig::load(shipped_config("task.yaml"));
@@ -75,8 +80,9 @@ void fig14_campaign(benchmark::State& state) {
   options.trials = static_cast<int>(state.range(0));
   options.threads = 1;
   for (auto _ : state) {
-    const Fig14Summary summary = run_fig14(*plant.plant, plant.sample_period_s, tasks,
-                                           shipped_config("pha_model.yaml"), options);
+    const Fig14Summary summary =
+        run_fig14_afresh(*plant.plant, plant.sample_period_s, tasks,
+                         shipped_config("pha_model.yaml"), options, kFig14Directory);
     benchmark::DoNotOptimize(summary.cells.data());
   }
   state.SetItemsProcessed(state.iterations() * 9 * state.range(0));

@@ -1,11 +1,14 @@
 # The hand-over harness: the task's signals and property suites, the hand-over campaign
-# (trial parameters, faults, counterexamples, falsification) and Fig. 14.
+# (trial parameters, faults, counterexamples, falsification) and Fig. 14 (a campaign and its
+# report).
 add_library(handover_properties
   campaign_config.cpp
   campaign_falsification.cpp
   counterexample.cpp
   estimate_signals.cpp
   fig14.cpp
+  fig14_campaign.cpp
+  fig14_config.cpp
   handover_campaign.cpp
   property_suite.cpp
 )

@@ -1,67 +1,93 @@
 #include "properties/fig14.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
-#include <chrono>
-#include <cmath>
+#include <cstdio>
 #include <iomanip>
-#include <memory>
-#include <optional>
+#include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "campaign/statistics.hpp"
-#include "core/random.hpp"
-#include "pha/scoring.hpp"
 
 namespace handover {
 namespace {
 
-// FNV-1a: a seed offset per cell that is the same on every platform and build.
-uint64_t cell_key(const std::string& scenario, double mass_kg) {
-  std::ostringstream text;
-  text << scenario << '/' << std::setprecision(17) << mass_kg;
-  uint64_t hash = 1469598103934665603ULL;
-  for (char c : text.str()) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  return hash;
-}
-
-struct TrialResult {
-  double error_percent = 0.0;
-  double mean_delay_s = 0.0;
-  int undetected = 0;
-  double estimator_seconds = 0.0;
-  long steps = 0;
-};
-
-// One simulated trial, estimated by every variant: results[v] for variant v.
-// `timed`: replay each estimator once more, recording nothing, for its CPU time per step.
-void run_trial(const Plant& plant, double period, const Task& task, const PhaModel& model,
-               const DiscreteModel& discrete, const std::vector<EstimatorVariant>& variants,
-               bool timed, double mass, uint64_t seed, uint64_t trial, TrialResult* results) {
-  const Trace trace = simulate(plant, task, {mass, seed, trial}, period);
-  const EstimatorInputs inputs = bind_trace(model, trace, "simulated trace");
-  for (size_t v = 0; v < variants.size(); ++v) {
-    auto estimator = make_estimator(variants[v].estimator, discrete, variants[v].options);
-    TrialResult& result = results[v];
-    const EstimateScore score =
-        score_estimates(estimate_trace(*estimator, inputs), inputs.true_modes, model.mode_count());
-    result.error_percent = score.map_error_percent;
-    result.steps = static_cast<long>(inputs.times_s.size()) - 1;
-    if (timed) result.estimator_seconds = result.steps * time_steps(*estimator, inputs);
-    int detected = 0;
-    for (const TransitionDelay& d : score.delays) {
-      if (d.delay_s)
-        result.mean_delay_s += *d.delay_s, ++detected;
-      else
-        ++result.undetected;
-    }
-    if (detected > 0) result.mean_delay_s /= detected;
-  }
+// What one trial recorded for the table: its details, or one comparison variant's.
+const nlohmann::json& trial_result(const TrialRecord& record, std::optional<size_t> variant) {
+  const nlohmann::json& details = record.outcome.details;
+  if (!variant) return details;
+  if (!details.contains("variants") || *variant >= details["variants"].size())
+    throw std::invalid_argument("trial " + std::to_string(record.index) +
+                                " records no comparison variant " + std::to_string(*variant));
+  return details["variants"][*variant];
 }
 
 }  // namespace
+
+Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
+                                const Fig14Options& options, std::optional<size_t> variant) {
+  Fig14Summary summary;
+  for (const std::string& scenario : options.scenarios)
+    for (double mass : options.masses_kg) {
+      Fig14Cell cell;
+      cell.scenario = scenario;
+      cell.mass_kg = mass;
+      summary.cells.push_back(cell);
+    }
+  const uint64_t per_cell = static_cast<uint64_t>(options.trials);
+  std::vector<const TrialRecord*> ordered(summary.cells.size() * per_cell, nullptr);
+  for (const TrialRecord& record : records)
+    if (record.index < ordered.size()) ordered[record.index] = &record;
+  for (size_t i = 0; i < ordered.size(); ++i) {
+    Fig14Cell& cell = summary.cells[i / per_cell];
+    if (!ordered[i])
+      throw std::invalid_argument("the trial log lacks trial " + std::to_string(i) + " (" +
+                                  cell.scenario + ", " + std::to_string(cell.mass_kg) + " kg)");
+    const nlohmann::json& details = ordered[i]->outcome.details;
+    if (details.value("scenario", "") != cell.scenario ||
+        details.value("mass_kg", -1.0) != cell.mass_kg)
+      throw std::invalid_argument("trial " + std::to_string(i) + " is not a trial of cell (" +
+                                  cell.scenario + ", " + std::to_string(cell.mass_kg) + " kg)");
+    const nlohmann::json& r = trial_result(*ordered[i], variant);
+    cell.error_percent.push_back(r.at("map_error_percent").get<double>());
+    cell.mean_detection_delay_s.push_back(r.at("mean_detection_delay_s").get<double>());
+    cell.undetected_transitions += r.at("undetected_transitions").get<int>();
+    cell.estimator_seconds += r.value("estimator_seconds", 0.0);
+    cell.estimator_steps += r.value("estimator_steps", 0L);
+  }
+  for (Fig14Cell& cell : summary.cells) {
+    const MeanInterval interval = mean_confidence_interval(cell.error_percent, options.confidence);
+    cell.mean_error_percent = interval.mean;
+    // A percentage is never negative: clip the symmetric t interval at 0.
+    cell.interval_low = std::max(0.0, interval.lower);
+    cell.interval_high = interval.upper;
+  }
+  return summary;
+}
+
+std::string map_error_by_scenario(const std::vector<TrialRecord>& records, uint64_t trials,
+                                  double confidence) {
+  std::map<std::string, std::vector<double>> errors;
+  for (const TrialRecord& record : records)
+    if (record.index < trials)
+      errors[record.outcome.details["scenario"].get<std::string>()].push_back(
+          record.outcome.details["map_error_percent"].get<double>());
+  std::ostringstream text;
+  text << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
+       << " % Student-t interval (clipped at 0)\n";
+  for (const auto& [scenario, values] : errors) {
+    char line[160];
+    if (values.size() < 2) {
+      std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(), values[0]);
+    } else {
+      const MeanInterval m = mean_confidence_interval(values, confidence);
+      std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%zu trials)\n",
+                    scenario.c_str(), m.mean, std::max(m.lower, 0.0), m.upper, values.size());
+    }
+    text << line;
+  }
+  return text.str();
+}
 
 std::vector<EstimatorVariant> comparison_variants(const EstimatorOptions& base) {
   std::vector<EstimatorVariant> variants;
@@ -76,76 +102,6 @@ std::vector<EstimatorVariant> comparison_variants(const EstimatorOptions& base) 
   variants.push_back({"imm", "imm", base});
   variants.push_back({"gpb2", "gpb2", base});
   return variants;
-}
-
-Fig14Summary run_fig14(const Plant& plant, double period, const TaskConfig& tasks,
-                       const std::string& model_path, const Fig14Options& options) {
-  return run_fig14_variants(plant, period, tasks, model_path, options,
-                            {{options.estimator, options.estimator, options.estimator_options}})
-      .front();
-}
-
-std::vector<Fig14Summary> run_fig14_variants(const Plant& plant, double period,
-                                             const TaskConfig& tasks, const std::string& model_path,
-                                             const Fig14Options& options,
-                                             const std::vector<EstimatorVariant>& variants) {
-  if (options.trials < 2) throw std::invalid_argument("fig14 needs at least 2 trials per cell");
-  const auto start = std::chrono::steady_clock::now();
-  std::optional<tbb::global_control> limit;
-  if (options.threads > 0)
-    limit.emplace(tbb::global_control::max_allowed_parallelism, options.threads);
-
-  struct CellSetup {
-    Task task;
-    std::unique_ptr<PhaModel> model;
-    std::unique_ptr<DiscreteModel> discrete;
-    uint64_t seed;
-  };
-  std::vector<CellSetup> setups;
-  std::vector<Fig14Summary> summaries(variants.size());
-  for (const std::string& scenario : options.scenarios)
-    for (double mass : options.masses_kg) {
-      auto model = std::make_unique<PhaModel>(PhaModel::load(model_path, mass));
-      auto discrete = std::make_unique<DiscreteModel>(discretise(*model));
-      setups.push_back({tasks.task(scenario), std::move(model), std::move(discrete),
-                        mix_seed(options.seed ^ cell_key(scenario, mass))});
-      Fig14Cell cell;
-      cell.scenario = scenario;
-      cell.mass_kg = mass;
-      for (Fig14Summary& summary : summaries) summary.cells.push_back(cell);
-    }
-  const size_t trials = static_cast<size_t>(options.trials), count = variants.size();
-  std::vector<TrialResult> results(setups.size() * trials * count);
-  tbb::parallel_for(size_t{0}, setups.size() * trials, [&](size_t i) {
-    const size_t c = i / trials, trial = i % trials;
-    const CellSetup& s = setups[c];
-    run_trial(plant, period, s.task, *s.model, *s.discrete, variants, variants.size() > 1,
-              summaries[0].cells[c].mass_kg, s.seed, trial, &results[i * count]);
-  });
-  const double wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (size_t v = 0; v < count; ++v) {
-    Fig14Summary& summary = summaries[v];
-    for (size_t c = 0; c < setups.size(); ++c) {
-      Fig14Cell& cell = summary.cells[c];
-      for (size_t t = 0; t < trials; ++t) {
-        const TrialResult& r = results[(c * trials + t) * count + v];
-        cell.error_percent.push_back(r.error_percent);
-        cell.mean_detection_delay_s.push_back(r.mean_delay_s);
-        cell.undetected_transitions += r.undetected;
-        cell.estimator_seconds += r.estimator_seconds;
-        cell.estimator_steps += r.steps;
-      }
-      const MeanInterval interval =
-          mean_confidence_interval(cell.error_percent, options.confidence);
-      cell.mean_error_percent = interval.mean;
-      // A percentage is never negative: clip the symmetric t interval at 0.
-      cell.interval_low = std::max(0.0, interval.lower);
-      cell.interval_high = interval.upper;
-    }
-    summary.wall_time_s = wall_time_s;
-  }
-  return summaries;
 }
 
 double Fig14Summary::microseconds_per_step() const {

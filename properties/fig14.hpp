@@ -1,20 +1,21 @@
 #pragma once
 // Fig. 14 of the paper: the percentage of 0.1 s steps at which the MAP mode differs from the
-// true mode, per scenario and object mass, over many seeded trials on a plant.
+// true mode, per scenario and object mass, as a report over a campaign's trial log (the trials
+// are properties/fig14_campaign.hpp's).
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/task.hpp"
+#include "campaign/trial_log.hpp"
 #include "pha/estimator.hpp"
-#include "plants/plant.hpp"
 
 namespace handover {
 
 struct Fig14Options {
   std::vector<std::string> scenarios = {"transfer", "missed", "stuck", "slipped"};
   std::vector<double> masses_kg = {0.550, 1.175, 2.050};
-  int trials = 20;
+  int trials = 20;  // per cell (scenario, mass)
   uint64_t seed = 1;
   std::string estimator = "kbest";
   EstimatorOptions estimator_options;  // k, merge history, fast path
@@ -42,6 +43,21 @@ struct Fig14Summary {
   nlohmann::json to_json(const Fig14Options& options) const;
 };
 
+// The table from a Fig. 14 campaign's trial records (any order): cells in the order of
+// `options` (scenarios × masses), each cell's trials in index order, the mean and its Student-t
+// interval at options.confidence, clipped at 0. `variant`: the comparison variant whose numbers
+// to take (details.variants[v]); none for a campaign of one estimator. Throws
+// std::invalid_argument when a cell lacks trials or a record belongs to another cell.
+Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
+                                const Fig14Options& options,
+                                std::optional<size_t> variant = std::nullopt);
+
+// The Fig. 14 quantity of any campaign whose trials record details.scenario and
+// details.map_error_percent (the hand-over campaign), over its trials below `trials`, per
+// scenario: mean and Student-t interval (clipped at 0), as printed after the campaign table.
+std::string map_error_by_scenario(const std::vector<TrialRecord>& records, uint64_t trials,
+                                  double confidence);
+
 // One estimator configuration of an accuracy-versus-cost comparison.
 struct EstimatorVariant {
   std::string label;  // e.g. "kbest k=20"
@@ -52,19 +68,6 @@ struct EstimatorVariant {
 // The comparison's estimators: kbest with k = 1, 5, 20, 100, kbest-merge (k and history from
 // `base`), imm, gpb2; the fast path as in `base`.
 std::vector<EstimatorVariant> comparison_variants(const EstimatorOptions& base);
-
-// Trial i of cell (scenario, mass) runs on streams (seed ⊕ hash(scenario, mass), i): the same
-// numbers for any thread count and whichever other cells run.
-Fig14Summary run_fig14(const Plant& plant, double sample_period_s, const TaskConfig& tasks,
-                       const std::string& model_path, const Fig14Options& options);
-
-// The same trials (simulated once each) for every variant; options.estimator and
-// options.estimator_options are ignored. Each trial's estimators run one after another on one
-// thread; each is replayed once more, recording nothing, for its thread CPU time per step.
-std::vector<Fig14Summary> run_fig14_variants(const Plant& plant, double sample_period_s,
-                                             const TaskConfig& tasks, const std::string& model_path,
-                                             const Fig14Options& options,
-                                             const std::vector<EstimatorVariant>& variants);
 
 // Markdown: one table per scenario, a row per variant with the MAP error and mean detection
 // delay per mass, and the variant's microseconds per step.

@@ -2,21 +2,16 @@
 // property suites, with each property's success probability and its confidence interval; or one
 // of its trials alone (--trial), as a counterexample's reproduce command runs it. Under mpirun or
 // srun (built with MPI) the campaign's trials are spread over the processes; rank 0 reports.
-#include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 
 #include "campaign/distributed_campaign.hpp"
-#include "campaign/statistics.hpp"
 #include "core/atomic_file.hpp"
-#include "core/shipped_config.hpp"
-#include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
-#include "properties/fig14.hpp"
+#include "properties/fig14_campaign.hpp"
+#include "properties/fig14_config.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
@@ -64,43 +59,33 @@ void run_one_trial(const HandoverCampaign& campaign, const CampaignCommandOption
   }
 }
 
-// kind: fig14: the paper's Fig. 14 as a campaign file, on any plant (plant, plant_config, task
-// and model as in other campaign files; the endpoint plant and the shipped files by default).
-void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) {
-  auto file_or = [&](const std::string& key, const std::string& fallback) {
-    return root.has(key) ? path_beside(o.file, root.text(key)) : fallback;
-  };
-  const std::string plant_name = root.text_or("plant", "endpoint");
-  const std::string task = file_or("task", default_task_path(plant_name));
-  const std::string model = file_or("model", shipped_config("pha_model.yaml"));
-  std::optional<PlantChoice> plant;
-  try {
-    plant = make_plant(plant_name, file_or("plant_config", ""));
-  } catch (const std::invalid_argument& e) {
-    throw root.error("plant", e.what());
+// kind: fig14: the paper's Fig. 14 as a campaign file (properties/fig14_config.hpp), on any
+// plant, run like every campaign (resumed, spread over MPI ranks) and reported from its log.
+void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses& processes) {
+  const Fig14Config config = Fig14Config::load(o.file);
+  const Fig14Campaign campaign(*config.built_plant.plant, config.built_plant.sample_period_s,
+                               TaskConfig::load(config.task), config.model, config.options);
+  const CampaignOptions options =
+      campaign.runner_options(o.output, config.fingerprint(), o.threads);
+  if (processes.rank() == 0) {
+    std::cout << "Fig. 14 campaign '" << config.name << "': " << config.options.scenarios.size()
+              << " scenarios x " << config.options.masses_kg.size() << " masses x "
+              << config.options.trials << " trials";
+    if (processes.size() > 1) std::cout << ", over " << processes.size() << " MPI processes";
+    std::cout << ".\n";
   }
-  Fig14Options options;
-  options.scenarios = root.text_list("scenarios");
-  options.masses_kg = root.numbers("masses_kg", 0, {0.0, 100.0});
-  options.trials = root.integer("trials", {2, 1e8});
-  options.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9e15}));
-  options.estimator = root.text_or("estimator", options.estimator);
-  options.estimator_options.k = root.integer_or("k", options.estimator_options.k, {1, 100000});
-  options.threads = o.threads;
-  root.text("kind");
-  root.text("name");
-  root.reject_unknown_keys();
-  const Fig14Summary summary =
-      run_fig14(*plant->plant, plant->sample_period_s, TaskConfig::load(task), model, options);
-  std::filesystem::create_directories(o.output);
+  const std::optional<CampaignSummary> summary =
+      processes.run(options, [&](uint64_t trial) { return campaign(trial); });
+  if (!summary) return;  // not rank 0, which reports
+  std::cout << summary->BriefReport();
+  const Fig14Summary fig14 = campaign.report(o.output, *summary).front();
   AtomicFile file(o.output + "/fig14.json");
-  nlohmann::json json = summary.to_json(options);
-  json["plant"] = plant_name;
+  nlohmann::json json = fig14.to_json(config.options);
+  json["plant"] = config.plant;
   file.stream() << json.dump(2) << '\n';
   file.commit();
-  std::cout << summary.table() << "Wall time " << summary.wall_time_s << " s for "
-            << summary.cells.size() * options.trials << " trials; written to " << o.output
-            << "/fig14.json.\n";
+  std::cout << fig14.table() << "Wall time " << fig14.wall_time_s << " s for " << campaign.trials()
+            << " trials; written to " << o.output << "/fig14.json.\n";
 }
 
 void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
@@ -121,30 +106,6 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
             << "/falsification.json.\n";
 }
 
-// The Fig. 14 quantity over the trials the estimates use (a sequential test discards later
-// ones), per scenario: the percentage of steps whose MAP mode differs from the true mode, its
-// mean and Student-t interval.
-void report_map_error(const std::vector<TrialRecord>& records, uint64_t trials, double confidence) {
-  std::map<std::string, std::vector<double>> errors;
-  for (const TrialRecord& record : records)
-    if (record.index < trials)
-      errors[record.outcome.details["scenario"].get<std::string>()].push_back(
-          record.outcome.details["map_error_percent"].get<double>());
-  std::cout << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
-            << " % Student-t interval (clipped at 0)\n";
-  for (const auto& [scenario, values] : errors) {
-    char line[160];
-    if (values.size() < 2) {
-      std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(), values[0]);
-    } else {
-      const MeanInterval m = mean_confidence_interval(values, confidence);
-      std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%zu trials)\n",
-                    scenario.c_str(), m.mean, std::max(m.lower, 0.0), m.upper, values.size());
-    }
-    std::cout << line;
-  }
-}
-
 void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandOptions& o,
                         const CampaignProcesses& processes) {
   const CampaignOptions options = campaign.runner_options(o.output, o.threads);
@@ -160,7 +121,9 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
   if (!summary) return;  // not rank 0, which reports
   std::cout << summary->BriefReport();
   const std::vector<TrialRecord> records = recover_trial_log(o.output + "/trials.jsonl");
-  report_map_error(records, summary->trials, campaign.config().confidence);
+  // The Fig. 14 quantity over the trials the estimates use (a sequential test discards later
+  // ones), per scenario.
+  std::cout << map_error_by_scenario(records, summary->trials, campaign.config().confidence);
   const auto counterexample = worst_counterexample(campaign, records, campaign.config().shrink);
   if (!counterexample) {
     std::cout << "No trial failed.\n";
@@ -217,12 +180,10 @@ void add_campaign_command(CLI::App& app) {
   command->callback([options] {
     const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
     const ConfigMap root = ConfigMap::load_file(options->file);
-    const bool fig14 = root.has("kind") && root.text("kind") == "fig14";
-    if (processes.size() > 1 && (fig14 || options->trial || !options->falsify.empty()))
+    if (is_fig14_config(root)) return run_fig14_campaign(*options, processes);
+    if (processes.size() > 1 && (options->trial || !options->falsify.empty()))
       throw std::invalid_argument(
-          "a Fig. 14 campaign, a single --trial or --falsify runs in one "
-          "process; start it without mpirun or srun");
-    if (fig14) return run_fig14_campaign(root, *options);
+          "a single --trial or --falsify runs in one process; start it without mpirun or srun");
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
     if (!options->falsify.empty()) return run_falsification(campaign, *options);
     if (options->trial) return run_one_trial(campaign, *options);

@@ -1,23 +1,57 @@
 // handover fig14: the paper's Fig. 14 (MAP error percentage against object mass, per scenario)
-// from seeded trials on a plant, in parallel, with confidence intervals.
+// from seeded trials on a plant, with confidence intervals: a Fig. 14 campaign
+// (properties/fig14_campaign.hpp) run by the campaign engine and reported from its trial log,
+// the same numbers as `handover campaign` on a kind: fig14 file with the same cells and seed.
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 
 #include "core/atomic_file.hpp"
 #include "core/shipped_config.hpp"
 #include "plants/plant_factory.hpp"
-#include "properties/fig14.hpp"
+#include "properties/fig14_campaign.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
 namespace {
 
+// Where the campaign keeps its trial log: --log-dir, or a temporary directory removed
+// afterwards (whether the run succeeds or not).
+class LogDirectory {
+ public:
+  explicit LogDirectory(const std::string& requested) : path_(requested) {
+    if (!path_.empty()) return;
+    path_ =
+        (std::filesystem::temp_directory_path() / ("handover-fig14-" + std::to_string(::getpid())))
+            .string();
+    std::filesystem::remove_all(path_);
+    temporary_ = true;
+  }
+  ~LogDirectory() {
+    std::error_code ignored;
+    if (temporary_) std::filesystem::remove_all(path_, ignored);
+  }
+  LogDirectory(const LogDirectory&) = delete;
+  LogDirectory& operator=(const LogDirectory&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  bool temporary_ = false;
+};
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  AtomicFile file(path);
+  file.stream() << json.dump(2) << '\n';
+  file.commit();
+}
+
 // --estimator all: every comparison variant on the same seeded trials, with step times.
-void run_comparison(const Plant& plant, double period, const TaskConfig& tasks,
-                    const std::string& model_path, const Fig14Options& options,
-                    const std::string& output, const std::string& plant_name) {
-  const std::vector<EstimatorVariant> variants = comparison_variants(options.estimator_options);
-  const std::vector<Fig14Summary> summaries =
-      run_fig14_variants(plant, period, tasks, model_path, options, variants);
+void report_comparison(const Fig14Campaign& campaign, const std::vector<Fig14Summary>& summaries,
+                       const std::string& output, const std::string& plant_name) {
+  const Fig14Options& options = campaign.options();
+  const std::vector<EstimatorVariant>& variants = campaign.variants();
   nlohmann::json json;
   json["plant"] = plant_name;
   json["threads"] = options.threads;
@@ -31,9 +65,7 @@ void run_comparison(const Plant& plant, double period, const TaskConfig& tasks,
     entry["microseconds_per_step"] = summaries[v].microseconds_per_step();
     json["variants"].push_back(entry);
   }
-  AtomicFile file(output);
-  file.stream() << json.dump(2) << '\n';
-  file.commit();
+  write_json(output, json);
   std::cout << "Estimators on the " << plant_name << " plant, " << options.trials
             << " trials per cell (the same trials for each), "
             << (options.threads == 1 ? "one thread" : "threads: " + std::to_string(options.threads))
@@ -47,6 +79,7 @@ void run_comparison(const Plant& plant, double period, const TaskConfig& tasks,
 void add_fig14_command(CLI::App& app) {
   auto options = std::make_shared<Fig14Options>();
   auto output = std::make_shared<std::string>();
+  auto log_dir = std::make_shared<std::string>();
   auto plant_name = std::make_shared<std::string>("endpoint");
   auto plant_config = std::make_shared<std::string>();
   auto task_path = std::make_shared<std::string>();  // the plant's own when empty
@@ -85,23 +118,27 @@ void add_fig14_command(CLI::App& app) {
   command->add_option("--model", *model_path, "PHA model YAML")->capture_default_str();
   command->add_option("-o,--output", *output, "JSON file for the table and per-trial values")
       ->required();
+  command->add_option("--log-dir", *log_dir,
+                      "Keep the campaign's trial log in this directory (rerun to resume); "
+                      "default: a temporary one, removed afterwards");
   command->callback([=] {
     check_writable(*output);
-    const TaskConfig tasks =
-        TaskConfig::load(task_path->empty() ? default_task_path(*plant_name) : *task_path);
+    const std::string task = task_path->empty() ? default_task_path(*plant_name) : *task_path;
     const PlantChoice choice = make_plant(*plant_name, *plant_config);
-    if (options->estimator == "all") {
-      run_comparison(*choice.plant, choice.sample_period_s, tasks, *model_path, *options, *output,
-                     *plant_name);
-      return;
-    }
-    const Fig14Summary summary =
-        run_fig14(*choice.plant, choice.sample_period_s, tasks, *model_path, *options);
-    AtomicFile file(*output);
+    const bool comparison = options->estimator == "all";
+    const Fig14Campaign campaign(*choice.plant, choice.sample_period_s, TaskConfig::load(task),
+                                 *model_path, *options,
+                                 comparison ? comparison_variants(options->estimator_options)
+                                            : std::vector<EstimatorVariant>{});
+    const LogDirectory directory(*log_dir);
+    const std::string inputs = *plant_name + "|" + *plant_config + "|" + task + "|" + *model_path;
+    const std::vector<Fig14Summary> summaries = campaign.run(campaign.runner_options(
+        directory.path(), fig14_fingerprint(campaign, inputs), options->threads));
+    if (comparison) return report_comparison(campaign, summaries, *output, *plant_name);
+    const Fig14Summary& summary = summaries.front();
     nlohmann::json json = summary.to_json(*options);
     json["plant"] = *plant_name;
-    file.stream() << json.dump(2) << '\n';
-    file.commit();
+    write_json(*output, json);
     std::cout << "Fig. 14 on the " << *plant_name << " plant, " << options->trials
               << " trials per cell, " << options->estimator
               << " (k = " << options->estimator_options.k

@@ -1,4 +1,5 @@
 handover_test(test_fig14 SOURCES test_fig14.cpp LIBRARIES handover::properties LABEL slow)
+handover_test(test_fig14_campaign SOURCES test_fig14_campaign.cpp LIBRARIES handover::properties)
 handover_test(test_properties_suite
   SOURCES test_estimate_signals.cpp test_property_suite.cpp
   LIBRARIES handover::properties)

@@ -1,7 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "plants/endpoint/endpoint_plant.hpp"
-#include "properties/fig14.hpp"
+#include "properties/fig14_campaign.hpp"
+#include "support/temp_dir.hpp"
 
 namespace handover {
 namespace {
@@ -10,8 +11,11 @@ const std::string kConfigDir = HANDOVER_CONFIG_DIR;
 
 class Fig14 : public ::testing::Test {
  protected:
-  Fig14Summary run(const Fig14Options& options) const {
-    return run_fig14(plant, 0.1, tasks, kConfigDir + "/pha_model.yaml", options);
+  Fig14Summary run(const Fig14Options& options, const std::string& name) const {
+    const Fig14Campaign campaign(plant, 0.1, tasks, kConfigDir + "/pha_model.yaml", options);
+    CampaignOptions runner = campaign.runner_options(temp.file(name), "test", options.threads);
+    runner.show_progress = false;
+    return campaign.run(runner).front();
   }
   const Fig14Cell& cell(const Fig14Summary& s, const std::string& scenario, double mass) const {
     for (const Fig14Cell& c : s.cells)
@@ -20,6 +24,7 @@ class Fig14 : public ::testing::Test {
   }
   TaskConfig tasks = TaskConfig::load(kConfigDir + "/task.yaml");
   EndpointPlant plant{EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml")};
+  testing::TempDir temp;
 };
 
 // The paper's findings on seeded endpoint-plant trials (20 per cell, seed 2026).
@@ -28,7 +33,7 @@ TEST_F(Fig14, HeavyObjectIsTrackedAlmostPerfectlyAndErrorsGrowAsMassFalls) {
   options.masses_kg = {0.55, 2.05};
   options.trials = 20;
   options.seed = 2026;
-  const Fig14Summary summary = run(options);
+  const Fig14Summary summary = run(options, "out");
   for (const std::string& scenario : options.scenarios)
     EXPECT_LE(cell(summary, scenario, 2.05).mean_error_percent, 2.0) << scenario;
   for (const std::string scenario : {"missed", "stuck"})
@@ -43,9 +48,9 @@ TEST_F(Fig14, SameNumbersForAnyThreadCount) {
   options.masses_kg = {1.175};
   options.trials = 6;
   options.threads = 1;
-  const Fig14Summary one = run(options);
+  const Fig14Summary one = run(options, "one");
   options.threads = 2;
-  const Fig14Summary two = run(options);
+  const Fig14Summary two = run(options, "two");
   EXPECT_EQ(one.to_json(options).dump(), two.to_json(options).dump());
 }
 
@@ -54,9 +59,9 @@ TEST_F(Fig14, CellResultsDoNotDependOnOtherCells) {
   options.scenarios = {"transfer"};
   options.masses_kg = {0.55};
   options.trials = 4;
-  const Fig14Summary alone = run(options);
+  const Fig14Summary alone = run(options, "alone");
   options.scenarios = {"missed", "transfer"};
-  const Fig14Summary together = run(options);
+  const Fig14Summary together = run(options, "together");
   EXPECT_EQ(cell(alone, "transfer", 0.55).error_percent,
             cell(together, "transfer", 0.55).error_percent);
 }

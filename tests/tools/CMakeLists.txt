@@ -17,6 +17,12 @@ add_test(NAME cli_replay_roundtrip
     ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cli_replay_roundtrip PROPERTIES LABELS unit)
 
+# handover fig14 and a kind: fig14 campaign: the same fig14.json; a killed campaign resumes to it.
+add_test(NAME cli_fig14
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fig14_cli.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_fig14 PROPERTIES LABELS unit PROCESSORS 2)
+
 # The same campaign under mpirun -np 2 and in one process; it takes both cores.
 if(HANDOVER_WITH_MPI)
   add_test(NAME cli_mpi_campaign

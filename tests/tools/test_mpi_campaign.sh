@@ -2,7 +2,7 @@
 # A small hand-over campaign under `mpirun -np 2` against the same campaign in one process:
 # summary.json byte for byte and trials.jsonl the same trials (sorted by index; the wall time of
 # each trial aside), a resume under MPI from a log cut mid-line as a kill leaves it, and a
-# sequential test that decides identically.
+# sequential test that decides identically; a Fig. 14 campaign gives the same fig14.json.
 # Usage: test_mpi_campaign.sh <handover binary> <configs dir> <mpiexec>
 set -uo pipefail
 cli="$1" configs="$2" mpiexec="$3"
@@ -87,5 +87,14 @@ fi
 grep -qE "handover: error: trial [0-9]+: .*Not a directory" broken.txt ||
   fail "a throwing trial under MPI is not named: $(head -3 broken.txt)"
 [ ! -e broken/summary.json ] || fail "a throwing trial under MPI left a summary"
+
+# A Fig. 14 campaign runs under MPI like any campaign: the same summary and fig14.json.
+sed -e "s|\.\./|$configs/|g" -e 's/^trials: 1000/trials: 2/' \
+  -e 's/^masses_kg: .*/masses_kg: [0.55, 2.05]/' "$configs/campaigns/fig14.yaml" > fig14.yaml
+run fig14_single.txt "$cli" campaign fig14.yaml -o fig14_single --threads 2
+run fig14_mpi.txt mpi "$cli" campaign fig14.yaml -o fig14_mpi --threads 1
+grep -q "over 2 MPI processes" fig14_mpi.txt || fail "Fig. 14 not on 2 MPI processes"
+same_summary fig14_single fig14_mpi
+cmp -s fig14_single/fig14.json fig14_mpi/fig14.json || fail "fig14.json differs under MPI"
 
 [ "$failures" -eq 0 ] && echo "MPI campaigns match one process" || exit 1
