@@ -44,14 +44,17 @@ void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
 
 // Matches the directory to this campaign (writing campaign.json for a new one), removes any
 // summary of an earlier run so none is mistaken for this run's, and returns the trials an
-// earlier run of the same campaign finished.
+// earlier run of the same campaign finished. A refusal leaves the directory as it was: nothing
+// is removed or written before the directory is known to hold this campaign (or none).
 std::vector<TrialRecord> prepare_output_directory(const CampaignOptions& options) {
   const fs::path directory(options.output_directory);
+  if (std::error_code ignored; fs::exists(directory, ignored) && !fs::is_directory(directory)) {
+    throw InputError(directory.string(), 0, "",
+                     "is not a directory; expected the campaign's output directory");
+  }
   fs::create_directories(directory);
   const fs::path campaign_path = directory / "campaign.json";
   const fs::path trials_path = directory / "trials.jsonl";
-  fs::remove(directory / "summary.json");
-  fs::remove(directory / "timing.json");
 
   if (fs::exists(campaign_path)) {
     std::ifstream file(campaign_path);
@@ -75,6 +78,8 @@ std::vector<TrialRecord> prepare_output_directory(const CampaignOptions& options
   } else {
     write_json_atomically(campaign_path, {{"fingerprint", options.fingerprint}});
   }
+  fs::remove(directory / "summary.json");
+  fs::remove(directory / "timing.json");
   return fs::exists(trials_path) ? recover_trial_log(trials_path.string())
                                  : std::vector<TrialRecord>{};
 }

@@ -1,5 +1,6 @@
 #include "campaign/statistics.hpp"
 
+#include <algorithm>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/beta.hpp>
@@ -105,6 +106,12 @@ uint64_t clopper_pearson_sample_size(double half_width, double confidence) {
     (narrow_enough(middle) ? passing : failing) = middle;
   }
   return passing;
+}
+
+MeanInterval clip_to_support(MeanInterval interval, double low, double high) {
+  interval.lower = std::clamp(interval.lower, low, high);
+  interval.upper = std::clamp(interval.upper, low, high);
+  return interval;
 }
 
 }  // namespace handover

@@ -31,6 +31,10 @@ struct MeanInterval {
 // mean ± t(1-α/2; n-1)·s/√n with the Student t quantile; needs at least two values.
 MeanInterval mean_confidence_interval(const std::vector<double>& values, double confidence);
 
+// The interval cut to the support [low, high] of the quantity (a percentage: [0, 100]): the
+// Student-t interval assumes normal means and, with few values, can reach outside it.
+MeanInterval clip_to_support(MeanInterval interval, double low, double high);
+
 // Trials so that P(|p̂ - p| > ε) ≤ δ for every p, by Chernoff-Hoeffding:
 // n = ⌈ln(2/δ) / (2ε²)⌉ with δ = 1 - confidence.
 uint64_t hoeffding_sample_size(double half_width, double confidence);

@@ -1,7 +1,9 @@
 #include "core/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "core/text_file.hpp"
 
@@ -25,6 +27,28 @@ std::string describe(const Range& range) {
     text << "[" << range.min;
   text << ", " << range.max << (std::isinf(range.max) ? ")" : "]");
   return text.str();
+}
+
+// Edit distance with adjacent swaps, for "did you mean".
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// Near enough to be a typo: one edit in a short key, two in a long one; never for keys of one
+// or two letters, where any other key would be one edit away.
+bool near(const std::string& a, const std::string& b) {
+  const size_t shorter = std::min(a.size(), b.size());
+  return shorter >= 3 && edit_distance(a, b) <= (shorter <= 5 ? 1u : 2u);
 }
 
 }  // namespace
@@ -61,6 +85,16 @@ int ConfigMap::line(const std::string& key) const {
 }
 
 InputError ConfigMap::error(const std::string& key, const std::string& message) const {
+  // A key that is absent may be misspelt: blame the misspelling's line and name it.
+  if (!node_[key].IsDefined())
+    for (const auto& entry : node_) {
+      if (!entry.first.IsScalar()) continue;
+      const std::string& written = entry.first.Scalar();
+      if (written != key && !used_.count(written) && near(written, key))
+        return InputError(
+            *file_, line_of(entry.first), field(key),
+            message + "; found the unknown key '" + written + "': did you mean '" + key + "'?");
+    }
   return InputError(*file_, line(key), field(key), message);
 }
 
@@ -215,8 +249,14 @@ std::vector<std::string> ConfigMap::keys() const {
 void ConfigMap::reject_unknown_keys() const {
   for (const auto& entry : node_) {
     const std::string key = key_text(entry.first, *file_, path_);
-    if (!used_.count(key))
-      throw InputError(*file_, line_of(entry.first), field(key), "unknown key");
+    if (used_.count(key)) continue;
+    std::string suggestion;
+    for (const std::string& known : used_)
+      if (near(key, known) && (!node_[known].IsDefined() || node_[known].IsNull())) {
+        suggestion = "; did you mean '" + known + "'?";
+        break;
+      }
+    throw InputError(*file_, line_of(entry.first), field(key), "unknown key" + suggestion);
   }
 }
 

@@ -47,6 +47,29 @@ void check_widths(const CsvTable& table, size_t width) {
                            std::to_string(row.fields.size()) + " (truncated or malformed line)");
 }
 
+// Removes the leading lines that start with '#' (docs/traces.md) from `text`, returning the
+// `# key: value` ones as metadata and setting `skipped` to the number of lines removed.
+std::vector<std::pair<std::string, std::string>> take_leading_comments(std::string_view& text,
+                                                                       int& skipped) {
+  std::vector<std::pair<std::string, std::string>> metadata;
+  skipped = 0;
+  while (!text.empty() && text.front() == '#') {
+    const size_t newline = text.find('\n');
+    std::string_view line =
+        text.substr(1, newline == std::string_view::npos ? newline : newline - 1);
+    text = newline == std::string_view::npos ? std::string_view() : text.substr(newline + 1);
+    ++skipped;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+    const size_t colon = line.find(": ");
+    if (colon == std::string_view::npos || colon == 0 ||
+        line.substr(0, colon).find(' ') != std::string_view::npos)
+      continue;  // a plain comment
+    metadata.emplace_back(std::string(line.substr(0, colon)), std::string(line.substr(colon + 2)));
+  }
+  return metadata;
+}
+
 }  // namespace
 
 int CsvTable::column(std::string_view name) const {
@@ -56,9 +79,13 @@ int CsvTable::column(std::string_view name) const {
 }
 
 CsvTable parse_csv(std::string_view text, const std::string& name) {
+  int skipped = 0;
+  auto metadata = take_leading_comments(text, skipped);
   std::vector<CsvRow> lines = split_lines(text, name);
-  CsvTable table{name, std::move(lines.front().fields), {}};
-  if (lines.front().line != 1) throw InputError(name, 1, "", "missing header line");
+  for (CsvRow& line : lines) line.line += skipped;
+  CsvTable table{name, std::move(lines.front().fields), {}, std::move(metadata)};
+  if (lines.front().line != skipped + 1)
+    throw InputError(name, skipped + 1, "", "missing header line");
   table.rows.assign(std::make_move_iterator(lines.begin() + 1),
                     std::make_move_iterator(lines.end()));
   check_widths(table, table.header.size());
@@ -68,7 +95,7 @@ CsvTable parse_csv(std::string_view text, const std::string& name) {
 CsvTable read_csv(const std::string& path) { return parse_csv(read_text_file(path), path); }
 
 CsvTable read_csv_headerless(const std::string& path) {
-  CsvTable table{path, {}, split_lines(read_text_file(path), path)};
+  CsvTable table{path, {}, split_lines(read_text_file(path), path), {}};
   check_widths(table, table.rows.front().fields.size());
   return table;
 }

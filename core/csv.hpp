@@ -2,6 +2,7 @@
 // Plain comma-separated tables: every field remembers its line, so errors can point at it.
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace handover {
@@ -15,13 +16,17 @@ struct CsvTable {
   std::string file;
   std::vector<std::string> header;
   std::vector<CsvRow> rows;
+  // `# key: value` comment lines before the header (docs/traces.md), in file order; other
+  // leading `#` lines are comments and are skipped.
+  std::vector<std::pair<std::string, std::string>> metadata;
 
   // Index of a header column; throws InputError naming the missing column when absent.
   int column(std::string_view name) const;
 };
 
-// Reads a table whose first line is a header. Rejects an empty file, a missing header and
-// rows whose field count differs from the header's (a truncated line, for instance).
+// Reads a table whose first line (after any leading `#` lines) is a header. Rejects an empty file,
+// a missing header and rows whose field count differs from the header's (a truncated line, for
+// instance).
 CsvTable read_csv(const std::string& path);
 // The same from text already in memory (tests, fuzzing); `name` stands for the file in messages.
 CsvTable parse_csv(std::string_view text, const std::string& name);

@@ -1,6 +1,8 @@
 #include "core/trace.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 
 #include "core/atomic_file.hpp"
 #include "core/csv.hpp"
@@ -49,6 +51,35 @@ int Trace::extra_column(const std::string& name) const {
   return it == extra_columns.end() ? -1 : static_cast<int>(it - extra_columns.begin());
 }
 
+void Trace::set_metadata(const std::string& key, const std::string& value) {
+  for (auto& [existing, old_value] : metadata)
+    if (existing == key) {
+      old_value = value;
+      return;
+    }
+  metadata.emplace_back(key, value);
+}
+
+const std::string* Trace::metadata_value(const std::string& key) const {
+  for (const auto& [existing, value] : metadata)
+    if (existing == key) return &value;
+  return nullptr;
+}
+
+std::string file_content_hash(const std::string& path) {
+  std::string text;
+  try {
+    text = read_text_file(path);
+  } catch (const std::exception&) {
+    return "";
+  }
+  uint64_t hash = 14695981039346656037ull;
+  for (const unsigned char byte : text) hash = (hash ^ byte) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
 bool Trace::has_true_mode() const {
   return !samples.empty() && std::all_of(samples.begin(), samples.end(),
                                          [](const TraceSample& s) { return s.mode.has_value(); });
@@ -68,6 +99,7 @@ Trace parse_trace(std::string_view text, const std::string& name) {
                              "' as column " + std::to_string(i + 1));
   }
   Trace trace;
+  trace.metadata = table.metadata;
   trace.extra_columns.assign(table.header.begin() + kStandardColumnCount, table.header.end());
   trace.samples.reserve(table.rows.size());
   for (const CsvRow& row : table.rows) {
@@ -105,6 +137,7 @@ Trace parse_trace(std::string_view text, const std::string& name) {
 void write_trace(const Trace& trace, const std::string& path) {
   AtomicFile file(path);
   std::ofstream& out = file.stream();
+  for (const auto& [key, value] : trace.metadata) out << "# " << key << ": " << value << '\n';
   const auto& standard = trace_standard_columns();
   for (size_t i = 0; i < standard.size(); ++i) out << (i ? "," : "") << standard[i];
   for (const std::string& name : trace.extra_columns) out << ',' << name;

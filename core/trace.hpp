@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/modes.hpp"
@@ -37,7 +38,19 @@ struct Trace {
     return extra_values[row * extra_columns.size() + column];
   }
   bool has_true_mode() const;
+
+  // What the trace was made with (plant, scenario, object_mass_kg, seed, trial, task, model,
+  // their content hashes, tool_version...), written as `# key: value` lines before the header
+  // (docs/traces.md). Keys are unique; set() replaces a key's value in place.
+  std::vector<std::pair<std::string, std::string>> metadata;
+  void set_metadata(const std::string& key, const std::string& value);
+  // The value of a metadata key, or nullptr.
+  const std::string* metadata_value(const std::string& key) const;
 };
+
+// A content hash of a file's bytes (FNV-1a, 64 bits, as 16 hex digits), to tell whether a file a
+// trace names still holds what it held when the trace was made. Empty if the file is unreadable.
+std::string file_content_hash(const std::string& path);
 
 // The standard header, in order: time,pos_x,...,command,mode.
 const std::vector<std::string>& trace_standard_columns();

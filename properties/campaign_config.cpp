@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/csv.hpp"
 #include "core/task.hpp"
@@ -64,18 +65,34 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
   c.file = path;
   c.text = text;
   const ConfigMap root = ConfigMap::load_text(c.text, path);
+  // A file the campaign names, relative to the campaign file; a missing one is blamed on the
+  // campaign file's key, not only on the file it could not open.
+  auto file_at = [&](const std::string& key, const std::string& written) {
+    const std::string resolved = path_beside(path, written);
+    if (std::error_code ignored; !std::filesystem::is_regular_file(resolved, ignored)) {
+      const std::string directory = std::filesystem::path(path).parent_path().string();
+      throw root.error(key, "cannot open '" + resolved + "'" +
+                                (std::filesystem::path(written).is_absolute()
+                                     ? std::string()
+                                     : " ('" + written +
+                                           "' is relative to the campaign file's "
+                                           "directory, '" +
+                                           (directory.empty() ? "." : directory) + "')"));
+    }
+    return resolved;
+  };
   c.name = root.text("name");
   c.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9.007e15}));
   c.plant = root.text_or("plant", c.plant);
-  if (root.has("plant_config")) c.plant_config = path_beside(path, root.text("plant_config"));
+  if (root.has("plant_config")) c.plant_config = file_at("plant_config", root.text("plant_config"));
   std::optional<PlantFactory> plant;
   try {
     plant.emplace(c.plant, c.plant_config);
   } catch (const std::invalid_argument& e) {
     throw root.error("plant", e.what());
   }
-  c.task = path_beside(path, root.text("task"));
-  c.model = path_beside(path, root.text("model"));
+  c.task = file_at("task", root.text("task"));
+  c.model = file_at("model", root.text("model"));
   if (root.has("estimator")) {
     const ConfigMap estimator = root.map("estimator");
     c.estimator = estimator.text_or("name", c.estimator);
@@ -114,7 +131,7 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
     }
   }
   for (const std::string& suite : root.text_list("suites"))
-    c.suites.push_back(path_beside(path, suite));
+    c.suites.push_back(file_at("suites", suite));
   c.confidence = root.number_or("confidence", c.confidence, {0.5, 0.999999});
   c.trials = static_cast<uint64_t>(root.integer_or("trials", 0, {0, 1e9}));
   c.target_half_width = root.number_or("target_half_width", 0.0, {0.0, 0.5});

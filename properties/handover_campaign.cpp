@@ -1,10 +1,15 @@
 #include "properties/handover_campaign.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/config.hpp"
+#include "core/error.hpp"
 #include "core/random.hpp"
 #include "pha/scoring.hpp"
 #include "properties/counterexample.hpp"
@@ -12,6 +17,44 @@
 
 namespace handover {
 namespace {
+
+// The parsed content of a YAML document as one line: maps with their keys sorted, sequences,
+// scalars quoted; comments, layout and key order do not show.
+void canonical_yaml(const YAML::Node& node, std::string& out) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      std::map<std::string, YAML::Node> entries;
+      for (const auto& entry : node) entries.emplace(entry.first.Scalar(), entry.second);
+      out += '{';
+      for (const auto& [key, value] : entries) {
+        out += '"' + key + "\":";
+        canonical_yaml(value, out);
+        out += ',';
+      }
+      out += '}';
+      return;
+    }
+    case YAML::NodeType::Sequence:
+      out += '[';
+      for (const YAML::Node& item : node) {
+        canonical_yaml(item, out);
+        out += ',';
+      }
+      out += ']';
+      return;
+    case YAML::NodeType::Scalar:
+      out += '"' + node.Scalar() + '"';
+      return;
+    default:
+      out += '~';
+  }
+}
+
+std::string canonical_yaml(const std::string& text) {
+  std::string out;
+  canonical_yaml(YAML::Load(text), out);
+  return out;
+}
 
 double value_or(const TrialParameters& parameters, const std::string& name, double fallback) {
   auto found = parameters.find(name);
@@ -37,10 +80,26 @@ HandoverCampaign::HandoverCampaign(CampaignConfig config)
       tasks_(TaskConfig::load(config_.task)),
       plant_(config_.plant, config_.plant_config),
       nominal_plant_(plant_.make()) {
-  for (const std::string& scenario : config_.scenarios) tasks_.task(scenario);  // known names
+  // Names the campaign file gives and another file resolves: an unknown one is blamed on the
+  // campaign file's key, with what the other file said.
+  auto blame_campaign = [&](const std::string& key, const std::exception& error) {
+    return ConfigMap::load_text(config_.text, config_.file).error(key, error.what());
+  };
+  for (const std::string& scenario : config_.scenarios) {
+    try {
+      tasks_.task(scenario);  // known names
+    } catch (const InputError& error) {
+      throw blame_campaign("scenarios", error);
+    }
+  }
   for (const std::string& suite : config_.suites)
     suites_.push_back(PropertySuite::load_file(suite));
-  make_estimator(config_.estimator, discretise(PhaModel::load(config_.model)), {config_.k});
+  const DiscreteModel model = discretise(PhaModel::load(config_.model));
+  try {
+    make_estimator(config_.estimator, model, {config_.k});
+  } catch (const std::invalid_argument& error) {
+    throw blame_campaign("estimator", error);
+  }
 }
 
 TrialParameters HandoverCampaign::draw_parameters(uint64_t trial) const {
@@ -133,9 +192,10 @@ CampaignOptions HandoverCampaign::runner_options(const std::string& output_direc
                                                  int threads) const {
   CampaignOptions options;
   options.output_directory = output_directory;
-  // The campaign's own bytes and seed: editing the file makes it another campaign.
+  // The campaign's parsed content and seed: changing what it says makes it another campaign;
+  // a comment or a re-indented line does not.
   options.fingerprint = config_.name + "/" + std::to_string(config_.seed) + "/" +
-                        std::to_string(std::hash<std::string>{}(config_.text));
+                        std::to_string(std::hash<std::string>{}(canonical_yaml(config_.text)));
   options.threads = threads;
   options.confidence = config_.confidence;
   options.trials = config_.trials;

@@ -74,13 +74,34 @@ bool has_true_mode(const SignalTable& table) {
          std::none_of(table.mode(mode).indices.begin(), table.mode(mode).indices.end(), unknown);
 }
 
+constexpr const char* kNoEstimates =
+    "the run has none (no est.csv was given and the trace carries no online estimate)";
+
+// Why an estimate signal the table lacks is missing, given where its estimates came from.
+std::string why_estimate_signal_missing(const std::string& name, const SignalTable& table,
+                                        const std::string& estimates_from) {
+  if (table.mode_index("map_mode") < 0)
+    return "signal '" + name + "' comes from estimates; " + kNoEstimates;
+  std::string reason = "signal '" + name + "' is not in the estimates used (" +
+                       (estimates_from.empty() ? std::string("the run's") : estimates_from) + ")";
+  if (!name.starts_with("nees") && !name.starts_with("cov_")) return reason;
+  if (table.numeric_index("cov_x_x") < 0)
+    reason +=
+        "; it needs the estimate's covariance, which an est.csv does not carry (the trace's "
+        "online estimate does: check without est.csv)";
+  if (name.starts_with("nees") && table.numeric_index("true_x") < 0)
+    reason += "; it needs WAM2's true state, which the trace does not record";
+  return reason;
+}
+
 // Why the property cannot be checked on this table, or empty when it can.
-std::string reason_not_applicable(const Property& property, const SignalTable& table) {
+std::string reason_not_applicable(const Property& property, const SignalTable& table,
+                                  const std::string& estimates_from) {
   for (PropertyNeed need : property.needs) {
     if (need == PropertyNeed::true_mode && !has_true_mode(table))
       return "needs the true mode at every sample; the trace does not have it";
     if (need == PropertyNeed::estimates && table.mode_index("map_mode") < 0)
-      return "needs estimates; no est.csv was given";
+      return std::string("needs estimates; ") + kNoEstimates;
   }
   for (const FormulaNode& node : property.formula.nodes) {
     if (node.name.empty()) continue;
@@ -89,7 +110,7 @@ std::string reason_not_applicable(const Property& property, const SignalTable& t
         std::all_of(table.mode(mode).indices.begin(), table.mode(mode).indices.end(), unknown))
       return "signal '" + node.name + "' is unknown at every sample";
     if (mode < 0 && table.numeric_index(node.name) < 0 && is_estimate_signal(node.name))
-      return "signal '" + node.name + "' comes from estimates; no est.csv was given";
+      return why_estimate_signal_missing(node.name, table, estimates_from);
   }
   return "";
 }
@@ -161,14 +182,15 @@ std::string SuiteSummary::BriefReport() const {
   return report;
 }
 
-SuiteSummary check_suite(const PropertySuite& suite, const SignalTable& table) {
+SuiteSummary check_suite(const PropertySuite& suite, const SignalTable& table,
+                         const std::string& estimates_from) {
   SuiteSummary summary;
   summary.suite_name = suite.name;
   for (std::size_t i = 0; i < suite.properties.size(); ++i) {
     const Property& property = suite.properties[i];
     PropertyResult result;
     result.name = property.name;
-    result.reason_not_applicable = reason_not_applicable(property, table);
+    result.reason_not_applicable = reason_not_applicable(property, table, estimates_from);
     if (result.reason_not_applicable.empty()) {
       Robustness robustness;
       try {

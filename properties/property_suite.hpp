@@ -72,8 +72,10 @@ struct SuiteSummary {
 // signal (see is_estimate_signal) the table lacks, or when it names a mode signal that is
 // unknown at every sample. Any other unknown name, or a mode/number mix-up, is an InputError
 // naming the suite file, the formula's line and the position in the formula (listing the
-// known signals).
-SuiteSummary check_suite(const PropertySuite& suite, const SignalTable& table);
+// known signals). `estimates_from` says where the table's estimate signals came from (an
+// est.csv, the trace's online estimate), for the reasons a property is not applicable.
+SuiteSummary check_suite(const PropertySuite& suite, const SignalTable& table,
+                         const std::string& estimates_from = "");
 
 nlohmann::json to_json(const SuiteSummary& summary);
 

@@ -12,9 +12,21 @@ add_executable(handover
   command_simulate.cpp
   plot_script.cpp
   run_process.cpp
+  trace_metadata.cpp
+  version.cpp
 )
 target_link_libraries(handover PRIVATE handover::properties
   CLI11::CLI11)
+# The commit is read at configure time (rerun cmake to refresh it) and only version.cpp sees it,
+# so a new commit recompiles one file.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+  OUTPUT_VARIABLE HANDOVER_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+  RESULT_VARIABLE git_failed)
+if(git_failed OR NOT HANDOVER_GIT_COMMIT)
+  set(HANDOVER_GIT_COMMIT unknown)
+endif()
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HANDOVER_VERSION=\"${PROJECT_VERSION}\";HANDOVER_GIT_COMMIT=\"${HANDOVER_GIT_COMMIT}\"")
 
 # Plots are drawn by tools/plot/*.py with Debian's python3-matplotlib, so prefer the system
 # interpreter to any python3 earlier on PATH (pyenv, a venv) that may lack matplotlib.

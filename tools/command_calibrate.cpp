@@ -2,6 +2,7 @@
 // fitted to a recording, written as a model file the estimator loads.
 #include <iostream>
 
+#include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/shipped_config.hpp"
 #include "pha/impedance_calibration.hpp"
@@ -36,12 +37,13 @@ void add_calibrate_command(CLI::App& app) {
   command
       ->add_option("--mass", options->mass_kg,
                    "Object mass in kg held in the WAM2 segments (default: the model's)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(number_in(0.0, 100.0));
   command
       ->add_option("--min-segment", options->calibration.minimum_segment_s,
                    "Shortest mode segment used, s")
       ->capture_default_str();
   command->callback([options] {
+    check_writable(options->output);  // before the fit, not after it
     const ConfigMap root = ConfigMap::load_file(options->model);
     const ConfigMap dynamics = root.map("dynamics");
     if (dynamics.text("type") != "impedance")

@@ -10,7 +10,9 @@
 
 #include "campaign/distributed_campaign.hpp"
 #include "campaign/statistics.hpp"
+#include "campaign/trial_log.hpp"
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "core/shipped_config.hpp"
 #include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
@@ -33,6 +35,16 @@ struct CampaignCommandOptions {
   FalsificationOptions falsification;
 };
 
+// Checks, before any work, that `directory`/`name` can be written: the directory is made if
+// missing (as the write would make it); an existing file there is replaced only when done.
+void check_output_file(const std::string& directory, const std::string& name) {
+  if (std::error_code ignored;
+      std::filesystem::exists(directory, ignored) && !std::filesystem::is_directory(directory))
+    throw InputError(directory, 0, "", "is not a directory; expected an output directory (-o)");
+  std::filesystem::create_directories(directory);
+  check_writable(directory + "/" + name);  // probes name.partial; an existing file is kept
+}
+
 TrialParameters with_overrides(TrialParameters parameters,
                                const std::vector<std::string>& overrides) {
   for (const std::string& item : overrides) {
@@ -52,16 +64,24 @@ TrialParameters with_overrides(TrialParameters parameters,
 }
 
 void run_one_trial(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+  if (!o.trace.empty()) check_writable(o.trace);  // before the trial, not after it
   const HandoverTrial trial =
       campaign.run(*o.trial, with_overrides(campaign.draw_parameters(*o.trial), o.overrides));
   std::cout << "Trial " << *o.trial << " (" << trial.scenario << "), task outcome "
             << (trial.run.outcome ? to_string(*trial.run.outcome) : "unknown") << ":\n";
+  // Requirements hold or fail; outcome.* indicators only say what happened.
   for (const auto& [name, holds] : trial.outcome.verdicts)
-    std::cout << "  " << (holds ? "holds  " : "FAILS  ") << name << '\n';
+    if (!is_indicator(name)) std::cout << "  " << (holds ? "holds  " : "FAILS  ") << name << '\n';
+  for (const auto& [name, happened] : trial.outcome.verdicts)
+    if (is_indicator(name) && happened)
+      std::cout << "  outcome " << name << " (an indicator the campaign counts, not a "
+                << "requirement)\n";
   if (!o.trace.empty()) {
     write_trace(trial.run.trace, o.trace);
     std::cout << "Trace written to " << o.trace << ".\n";
   }
+  // As `handover check`: exit 2 when a requirement fails.
+  if (any_requirement_failed(trial.outcome)) throw CLI::RuntimeError(2);
 }
 
 // kind: fig14: the paper's Fig. 14 as a campaign file, on any plant (plant, plant_config, task
@@ -90,6 +110,7 @@ void run_fig14_campaign(const ConfigMap& root, const CampaignCommandOptions& o) 
   root.text("kind");
   root.text("name");
   root.reject_unknown_keys();
+  check_output_file(o.output, "fig14.json");
   const Fig14Summary summary =
       run_fig14(*plant->plant, plant->sample_period_s, TaskConfig::load(task), model, options);
   std::filesystem::create_directories(o.output);
@@ -107,6 +128,7 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
   FalsificationOptions options = o.falsification;
   options.seed = campaign.config().seed;
   const uint64_t trial = o.trial.value_or(0);
+  check_output_file(o.output, "falsification.json");
   const CampaignFalsification found = falsify(campaign, o.falsify, trial, options);
   std::filesystem::create_directories(o.output);
   AtomicFile file(o.output + "/falsification.json");
@@ -131,15 +153,20 @@ void report_map_error(const std::vector<TrialRecord>& records, uint64_t trials, 
       errors[record.outcome.details["scenario"].get<std::string>()].push_back(
           record.outcome.details["map_error_percent"].get<double>());
   std::cout << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
-            << " % Student-t interval (clipped at 0)\n";
+            << " % Student-t interval of the mean, cut to [0, 100] %";
+  const bool few = std::any_of(errors.begin(), errors.end(),
+                               [](const auto& scenario) { return scenario.second.size() < 10; });
+  if (few) std::cout << " (under 10 trials it is wide and often cut)";
+  std::cout << "\n";
   for (const auto& [scenario, values] : errors) {
     char line[160];
     if (values.size() < 2) {
       std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(), values[0]);
     } else {
-      const MeanInterval m = mean_confidence_interval(values, confidence);
+      const MeanInterval m =
+          clip_to_support(mean_confidence_interval(values, confidence), 0.0, 100.0);
       std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%zu trials)\n",
-                    scenario.c_str(), m.mean, std::max(m.lower, 0.0), m.upper, values.size());
+                    scenario.c_str(), m.mean, m.lower, m.upper, values.size());
     }
     std::cout << line;
   }

@@ -42,10 +42,17 @@ void add_check_command(CLI::App& app) {
     if (!options->json.empty()) check_writable(options->json);
     const PropertySuite suite = PropertySuite::load_file(options->suite);
     // An est.csv given on the command line replaces estimates the trace recorded online.
-    SignalTable table =
-        make_run_signal_table(read_trace(options->trace), options->estimates.empty());
-    if (!options->estimates.empty()) add_estimate_signals(options->estimates, &table);
-    const SuiteSummary summary = check_suite(suite, table);
+    const Trace trace = read_trace(options->trace);
+    const bool given = !options->estimates.empty();
+    SignalTable table = make_run_signal_table(trace, !given);
+    std::string estimates_from;
+    if (given) {
+      add_estimate_signals(options->estimates, &table);
+      estimates_from = "the est.csv given";
+    } else if (trace.extra_column("map_mode_index") >= 0) {
+      estimates_from = "the trace's online estimate";
+    }
+    const SuiteSummary summary = check_suite(suite, table, estimates_from);
     std::cout << summary.BriefReport();
     if (!options->json.empty()) {
       AtomicFile file(options->json);

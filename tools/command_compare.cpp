@@ -133,7 +133,7 @@ void add_compare_command(CLI::App& app) {
   command->add_option("--model", options->model, "PHA model YAML for the consistency check")
       ->capture_default_str();
   command->add_option("--mass", options->mass_kg, "Object mass in kg (overrides the model's)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(number_in(0.0, 100.0));
   command
       ->add_option("--lag-signal", options->comparison.lag_signal,
                    "Signal cross-correlated for the lag: pos_x ... xd2_z or speed")

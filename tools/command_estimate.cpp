@@ -6,9 +6,11 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
+#include "core/csv.hpp"
 #include "core/shipped_config.hpp"
 #include "pha/scoring.hpp"
 #include "tools/commands.hpp"
+#include "tools/trace_metadata.hpp"
 
 namespace handover::cli {
 namespace {
@@ -69,7 +71,7 @@ void add_estimate_command(CLI::App& app) {
   command
       ->add_option("--mass", options->mass_kg,
                    "Object mass in kg known to the estimator (overrides the model's)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(number_in(0.0, 100.0));
   command->add_option("--k", options->estimator_options.k, "Mode trajectories kept by k-best")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -83,12 +85,40 @@ void add_estimate_command(CLI::App& app) {
       ->check(CLI::Range(0, 39))
       ->capture_default_str();
   command->add_option("--summary", options->summary, "Also write the score as JSON here");
-  command->callback([options] {
+  command->callback([options, command] {
     check_writable(options->output);
     if (!options->summary.empty()) check_writable(options->summary);
+    const Trace trace = read_trace(options->trace);
+    // What the trace was made with is the default: its object mass and its model file.
+    if (const std::optional<double> mass = recorded_mass(trace, options->trace)) {
+      if (!options->mass_kg) {
+        options->mass_kg = *mass;
+        std::cout << "Object mass " << format_number(*mass) << " kg from the trace ("
+                  << options->trace << ", # object_mass_kg).\n";
+      } else if (*options->mass_kg != *mass) {
+        warn_conflict("--mass", format_number(*options->mass_kg), options->trace, "object_mass_kg",
+                      format_number(*mass));
+      }
+    }
+    if (const std::string* model = trace.metadata_value("model")) {
+      const std::string* hash = trace.metadata_value("model_hash");
+      const bool same = hash && file_content_hash(*model) == *hash;
+      if (command->get_option("--model")->count() == 0) {
+        if (same) {
+          options->model = *model;
+        } else {
+          std::cerr << "Warning: the trace's model " << *model << " (" << options->trace
+                    << ", # model) "
+                    << (file_content_hash(*model).empty() ? "cannot be read"
+                                                          : "has changed since the trace was made")
+                    << "; using " << options->model << ".\n";
+        }
+      } else if (file_content_hash(options->model) != (hash ? *hash : "")) {
+        warn_conflict("--model", options->model, options->trace, "model", *model);
+      }
+    }
     const PhaModel model = PhaModel::load(options->model, options->mass_kg);
     const DiscreteModel discrete = discretise(model);
-    const Trace trace = read_trace(options->trace);
     const EstimatorInputs inputs = bind_trace(model, trace, options->trace);
     auto estimator = make_estimator(options->estimator, discrete, options->estimator_options);
     const std::vector<EstimateRow> rows = estimate_trace(*estimator, inputs);

@@ -2,9 +2,11 @@
 // through a column-mapping YAML (docs/hardware.md).
 #include <iostream>
 
+#include "core/atomic_file.hpp"
 #include "core/task.hpp"
 #include "plants/replay/trace_import.hpp"
 #include "tools/commands.hpp"
+#include "tools/version.hpp"
 
 namespace handover::cli {
 namespace {
@@ -38,7 +40,21 @@ void add_import_command(CLI::App& app) {
     const ImportMapping mapping = ImportMapping::load(options->mapping);
     std::optional<Task> task;
     if (!options->task.empty()) task = TaskConfig::load(options->task).task(options->scenario);
-    const Trace trace = import_trace(mapping, options->source, task ? &*task : nullptr);
+    check_writable(options->output);
+    Trace trace = import_trace(mapping, options->source, task ? &*task : nullptr);
+    // What the trace was made from (docs/traces.md); a recording has no plant, seed or mass.
+    trace.set_metadata("made_by", "handover import");
+    trace.set_metadata("tool_version", tool_version());
+    trace.set_metadata("plant", "recording");
+    trace.set_metadata("source", options->source);
+    trace.set_metadata("source_hash", file_content_hash(options->source));
+    trace.set_metadata("mapping", options->mapping);
+    trace.set_metadata("mapping_hash", file_content_hash(options->mapping));
+    if (task) {
+      trace.set_metadata("scenario", options->scenario);
+      trace.set_metadata("task", options->task);
+      trace.set_metadata("task_hash", file_content_hash(options->task));
+    }
     write_trace(trace, options->output);
     std::cout << "Imported " << trace.samples.size() << " samples over "
               << trace.samples.back().time_s - trace.samples.front().time_s << " s from "

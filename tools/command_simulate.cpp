@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
+#include "core/csv.hpp"
 #include "core/shipped_config.hpp"
 #include "core/task.hpp"
 #ifdef HANDOVER_WITH_BULLET
@@ -13,6 +14,8 @@
 #include "plants/plant_factory.hpp"
 #include "simulation/online_trial.hpp"
 #include "tools/commands.hpp"
+#include "tools/trace_metadata.hpp"
+#include "tools/version.hpp"
 
 namespace handover::cli {
 namespace {
@@ -82,6 +85,35 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
   return text.str();
 }
 
+// A file the trace names in its metadata, with its content hash beside it.
+void record_file(Trace& trace, const std::string& key, const std::string& path) {
+  if (path.empty()) return;
+  trace.set_metadata(key, path);
+  trace.set_metadata(key + "_hash", file_content_hash(path));
+}
+
+// What the run was made with, as the trace's metadata (docs/traces.md).
+void record_metadata(Trace& trace, const SimulateOptions& o, const std::string& plant,
+                     const Task& task) {
+  std::vector<std::pair<std::string, std::string>> recorded = std::move(trace.metadata);
+  trace.metadata.clear();
+  trace.set_metadata("made_by", "handover simulate");
+  trace.set_metadata("tool_version", tool_version());
+  trace.set_metadata("plant", plant);
+  record_file(trace, "plant_config", o.config);
+  trace.set_metadata("scenario", o.scenario);
+  trace.set_metadata("object_mass_kg", format_number(o.mass_kg));
+  trace.set_metadata("seed", std::to_string(o.seed));
+  trace.set_metadata("trial", std::to_string(o.trial));
+  record_file(trace, "task", o.task);
+  record_file(trace, "model", o.model);
+  trace.set_metadata("estimator", "kbest k=" + std::to_string(o.k));
+  trace.set_metadata("policy", std::string(to_string(task.executive.policy)));
+  // A replay keeps what its recording was made with, under recorded_<key>.
+  for (const auto& [key, value] : recorded)
+    if (!key.starts_with("recorded_")) trace.set_metadata("recorded_" + key, value);
+}
+
 }  // namespace
 
 void add_simulate_command(CLI::App& app) {
@@ -93,7 +125,7 @@ void add_simulate_command(CLI::App& app) {
                    "Scenario from the task file: transfer, missed, stuck, slipped")
       ->capture_default_str();
   command->add_option("--mass", options->mass_kg, "Object mass in kg")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(number_in(0.0, 100.0))
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the run's random streams")
       ->capture_default_str();
@@ -123,13 +155,33 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--frames", options->frames,
                       "Also write the scene at every sample (boxes, arm chains, true mode) as "
                       "JSON, for handover plot-frames (bullet plant only)");
-  command->callback([options] {
+  command->callback([options, command] {
     check_writable(options->output);
     if (!options->frames.empty()) {
       if (options->plant != "bullet")
         throw std::runtime_error("--frames: only the bullet plant has a scene to draw, not the " +
                                  options->plant + " plant");
       check_writable(options->frames);
+    }
+    // A replay defaults its scenario and mass to what the recording was made with.
+    std::optional<Trace> recording;
+    if (options->plant == "replay" && !options->config.empty()) {
+      recording = read_trace(options->config);
+      const bool scenario_given = command->get_option("--scenario")->count() > 0;
+      const bool mass_given = command->get_option("--mass")->count() > 0;
+      if (const std::string* scenario = recording->metadata_value("scenario")) {
+        if (!scenario_given)
+          options->scenario = *scenario;
+        else if (*scenario != options->scenario)
+          warn_conflict("--scenario", options->scenario, options->config, "scenario", *scenario);
+      }
+      if (const std::optional<double> mass = recorded_mass(*recording, options->config)) {
+        if (!mass_given)
+          options->mass_kg = *mass;
+        else if (*mass != options->mass_kg)
+          warn_conflict("--mass", format_number(options->mass_kg), options->config,
+                        "object_mass_kg", format_number(*mass));
+      }
     }
     if (options->task.empty()) options->task = default_task_path(options->plant);
     Task task = TaskConfig::load(options->task).task(options->scenario);
@@ -147,14 +199,24 @@ void add_simulate_command(CLI::App& app) {
         views.push_back(bullet->view(state));
       };
 #endif
-    const OnlineTrial trial =
+    OnlineTrial trial =
         run_online_trial(*choice.plant, choice.sample_period_s, task, model,
                          {options->mass_kg, options->seed, options->trial}, trial_options);
+    if (recording) trial.trace.metadata = recording->metadata;  // kept as recorded_<key>
+    record_metadata(trial.trace, *options, choice.plant->name(), task);
     write_trace(trial.trace, options->output);
 #ifdef HANDOVER_WITH_BULLET
     if (!options->frames.empty()) write_bullet_frames(views, trial.trace, options->frames);
 #endif
     std::cout << summary_of(trial, *options, choice.plant->name(), task) << '\n';
+    if (recording && task.executive.policy == ExecutiveOptions::Policy::estimate_driven &&
+        trial.decided_at_s)
+      std::cout << "Note: a replay cannot follow a changed plan: its set points and hand "
+                   "commands are the recording's, whatever the "
+                << to_string(task.executive.policy) << " executive decided at "
+                << format_seconds(*trial.decided_at_s) << " (task outcome "
+                << (trial.outcome ? to_string(*trial.outcome) : "unknown")
+                << " is what the executive would have done, not what the replay shows).\n";
   });
 }
 

@@ -4,6 +4,20 @@
 
 namespace handover::cli {
 
+// A number in [low, high]: text that is no number (`2,05`) is called that, not "out of range".
+inline CLI::Validator number_in(double low, double high) {
+  const CLI::Validator range = CLI::Range(low, high);
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value))
+          return "'" + text + "' is not a number" +
+                 (text.find(',') != std::string::npos ? " (write a decimal point: 2.05)" : "");
+        return range(text);
+      },
+      range.get_description());
+}
+
 void add_simulate_command(CLI::App& app);
 void add_estimate_command(CLI::App& app);
 void add_fig14_command(CLI::App& app);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -110,6 +111,47 @@ TEST(CampaignRunner, RefusesToResumeADifferentCampaign) {
     EXPECT_NE(std::string(error.what()).find("holds campaign 'synthetic-seed-42'"),
               std::string::npos);
   }
+}
+
+// Every file of an output directory, by name, with its bytes.
+std::map<std::string, std::string> directory_contents(const std::string& directory) {
+  std::map<std::string, std::string> contents;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(directory))
+    if (entry.is_regular_file()) contents[entry.path().string()] = read_text_file(entry.path());
+  return contents;
+}
+
+// Issue 25, finding 1: a refused resume deleted summary.json and timing.json.
+TEST(CampaignRunner, ARefusedResumeLeavesTheResultsAsTheyWere) {
+  testing::TempDir directory;
+  const std::string output = directory.file("out");
+  run_campaign(fixed_options(output, 5, 1), synthetic_trial);
+  const auto before = directory_contents(output);
+  ASSERT_TRUE(before.count(output + "/summary.json"));
+  ASSERT_TRUE(before.count(output + "/timing.json"));
+  CampaignOptions other = fixed_options(output, 5, 1);
+  other.fingerprint = "another-campaign";
+  EXPECT_THROW(run_campaign(other, synthetic_trial), InputError);
+  EXPECT_EQ(directory_contents(output), before);
+
+  // A log without its campaign.json is refused the same way.
+  std::filesystem::remove(output + "/campaign.json");
+  const auto without_campaign = directory_contents(output);
+  EXPECT_THROW(run_campaign(fixed_options(output, 5, 1), synthetic_trial), InputError);
+  EXPECT_EQ(directory_contents(output), without_campaign);
+
+  // So is an unreadable campaign.json.
+  std::ofstream(output + "/campaign.json") << "not json";
+  const auto unreadable = directory_contents(output);
+  EXPECT_THROW(run_campaign(fixed_options(output, 5, 1), synthetic_trial), InputError);
+  EXPECT_EQ(directory_contents(output), unreadable);
+}
+
+TEST(CampaignRunner, AnOutputThatIsAFileIsRefusedAndKept) {
+  testing::TempDir directory;
+  const std::string output = directory.write("out", "precious\n");
+  EXPECT_THROW(run_campaign(fixed_options(output, 5, 1), synthetic_trial), InputError);
+  EXPECT_EQ(read_text_file(output), "precious\n");
 }
 
 TEST(CampaignRunner, NoSummaryIsVisibleWhileTrialsRun) {

@@ -100,3 +100,20 @@ TEST(SampleSize, ClopperPearsonWorstCaseHalfWidthShrinksWithN) {
 
 }  // namespace
 }  // namespace handover
+
+namespace handover {
+namespace {
+
+// Issue 25, finding 4: two trials gave "missed 17.64 % [0.00, 241.74]".
+TEST(MeanInterval, ClippedToTheSupport) {
+  const MeanInterval wide = mean_confidence_interval({0.0, 35.28}, 0.95);
+  ASSERT_GT(wide.upper, 100.0);
+  ASSERT_LT(wide.lower, 0.0);
+  const MeanInterval cut = clip_to_support(wide, 0.0, 100.0);
+  EXPECT_EQ(cut.lower, 0.0);
+  EXPECT_EQ(cut.upper, 100.0);
+  EXPECT_EQ(cut.mean, wide.mean);
+}
+
+}  // namespace
+}  // namespace handover

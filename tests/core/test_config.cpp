@@ -32,6 +32,22 @@ TEST(ConfigMap, RejectsUnknownKeysWithTheirLine) {
             "u.yaml:2: field 'typo_key': unknown key");
 }
 
+// Issue 25, finding 5: `trails: 40` gave "field 'trials': ..." at another key's line, and never
+// named `trails`.
+TEST(ConfigMap, AMisspeltKeyIsNamedAtItsLine) {
+  ConfigMap map = ConfigMap::load_text("name: c\nseed: 1\ntrails: 40\n", "c.yaml");
+  map.text("name");
+  EXPECT_EQ(input_error_message([&] {
+              map.integer("trials", {1, 100});
+            }),
+            "c.yaml:3: field 'trials': missing required field; found the unknown key 'trails': did "
+            "you mean 'trials'?");
+  map.number("seed");
+  map.integer_or("trials", 4, {1, 100});
+  EXPECT_EQ(input_error_message([&] { map.reject_unknown_keys(); }),
+            "c.yaml:3: field 'trails': unknown key; did you mean 'trials'?");
+}
+
 TEST(ConfigMap, RejectsNonNumbersAndNaN) {
   ConfigMap map = ConfigMap::load_text("a: abc\nb: .nan\nc: [1, 2]\n", "n.yaml");
   EXPECT_EQ(input_error_message([&] { map.number("a"); }),

@@ -91,6 +91,40 @@ TEST(Trace, RejectsEachKindOfBadFile) {
             "bad.csv:3: expected 15 fields, found 9 (truncated or malformed line)");
 }
 
+// Issue 25, finding 3: a trace carries what it was made with as leading `# key: value` lines,
+// which survive a round trip, leave the data lines' numbers as in the file, and are skipped
+// by plain CSV readers.
+TEST(Trace, MetadataLinesRoundTripAndKeepLineNumbers) {
+  testing::TempDir dir;
+  Trace original = awkward_trace();
+  original.set_metadata("scenario", "stuck");
+  original.set_metadata("object_mass_kg", "0.55");
+  original.set_metadata("scenario", "transfer");  // replaced in place
+  write_trace(original, dir.file("a.csv"));
+  const std::string text = read_text_file(dir.file("a.csv"));
+  EXPECT_EQ(text.substr(0, text.find("time,")), "# scenario: transfer\n# object_mass_kg: 0.55\n");
+  const Trace again = read_trace(dir.file("a.csv"));
+  EXPECT_EQ(again.metadata, original.metadata);
+  ASSERT_NE(again.metadata_value("object_mass_kg"), nullptr);
+  EXPECT_EQ(*again.metadata_value("object_mass_kg"), "0.55");
+  EXPECT_EQ(again.metadata_value("seed"), nullptr);
+  EXPECT_EQ(again.samples.size(), original.samples.size());
+
+  // A plain comment is skipped; errors count the comment lines.
+  EXPECT_EQ(error_for("# made by hand\n# plant: endpoint\n" + kHeader + kRow0 +
+                      "0.1,abc,0,0,0,0,0,0,0,0,0,0,0,,empty\n"),
+            "bad.csv:5: field 'pos_x': expected a number, found 'abc'");
+}
+
+TEST(Trace, ContentHashTellsFilesApart) {
+  testing::TempDir dir;
+  const std::string a = dir.write("a.yaml", "mass: 1\n"), b = dir.write("b.yaml", "mass: 2\n");
+  EXPECT_EQ(file_content_hash(a).size(), 16u);
+  EXPECT_EQ(file_content_hash(a), file_content_hash(dir.write("c.yaml", "mass: 1\n")));
+  EXPECT_NE(file_content_hash(a), file_content_hash(b));
+  EXPECT_EQ(file_content_hash(dir.file("missing.yaml")), "");
+}
+
 TEST(Trace, BlankModeMeansUnknown) {
   testing::TempDir dir;
   const std::string path = dir.write("hw.csv", kHeader + "0,0,0,0,0,0,0,0,0,0,0,0,0,,\n");

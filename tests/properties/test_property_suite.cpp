@@ -141,6 +141,27 @@ TEST(PropertySuite, VerdictsMatchTheConstruction) {
   EXPECT_EQ(json["properties"][3]["robustness_at_start"], "+inf");
 }
 
+// Issue 25, finding 2: with an est.csv given, a NEES property was "not applicable (... no
+// est.csv was given)". The reason now says which estimates were used and what they lack.
+TEST(PropertySuite, ANotApplicableReasonNamesTheEstimatesUsed) {
+  const PropertySuite suite = PropertySuite::load_text(
+      suite_text("  - {name: nees, formula: 'always[0,1] nees_average <= 7.75'}\n"
+                 "  - {name: map, formula: 'always[0,1] (map_mode == both)'}\n"),
+      "suite.yaml");
+  SignalTable table({0.0, 1.0});
+  table.add_numeric("true_x", {0.0, 0.0});
+  table.add_mode("map_mode", kModes, {2, 2});
+  const SuiteSummary summary = check_suite(suite, table, "the est.csv 'e.csv'");
+  EXPECT_EQ(summary.results[0].verdict, Verdict::not_applicable);
+  EXPECT_EQ(summary.results[0].reason_not_applicable,
+            "signal 'nees_average' is not in the estimates used (the est.csv 'e.csv'); it needs "
+            "the estimate's covariance, which an est.csv does not carry (the trace's online "
+            "estimate does: check without est.csv)");
+  EXPECT_EQ(summary.results[1].verdict, Verdict::holds);
+  EXPECT_EQ(summary.results[0].reason_not_applicable.find("no est.csv was given"),
+            std::string::npos);
+}
+
 TEST(PropertySuite, MissingSignalsAndNeedsMakeAPropertyNotApplicable) {
   const PropertySuite suite = PropertySuite::load_text(
       suite_text("  - {name: map, formula: 'always[0,10] (map_mode == both)'}\n"
@@ -160,12 +181,15 @@ TEST(PropertySuite, MissingSignalsAndNeedsMakeAPropertyNotApplicable) {
     EXPECT_FALSE(summary.results[i].robustness_at_start);
   }
   EXPECT_EQ(summary.results[0].reason_not_applicable,
-            "signal 'map_mode' comes from estimates; no est.csv was given");
+            "signal 'map_mode' comes from estimates; the run has none (no est.csv was given and "
+            "the trace carries no online estimate)");
   EXPECT_EQ(summary.results[2].reason_not_applicable, "signal 'mode' is unknown at every sample");
   EXPECT_EQ(summary.results[3].reason_not_applicable,
             "needs the true mode at every sample; the trace does not have it");
   EXPECT_EQ(summary.results[4].verdict, Verdict::holds);
-  EXPECT_EQ(summary.results[5].reason_not_applicable, "needs estimates; no est.csv was given");
+  EXPECT_EQ(summary.results[5].reason_not_applicable,
+            "needs estimates; the run has none (no est.csv was given and the trace carries no "
+            "online estimate)");
   EXPECT_FALSE(summary.any_failed());           // not applicable is no failure ...
   EXPECT_EQ(summary.count(Verdict::holds), 1);  // ... and no pass
 

@@ -18,3 +18,10 @@ if(HANDOVER_CLANG_FORMAT)
   add_test(NAME repository_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(repository_format PROPERTIES LABELS unit)
 endif()
+
+# The executed documentation (docs/docs_test.md): every shell block of README.md and docs/*.md
+# run against this build's handover, its output compared with the block.
+add_test(NAME docs_examples
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/run_docs.py ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE_DIR:handover>)
+set_tests_properties(docs_examples PROPERTIES LABELS docs TIMEOUT 600)

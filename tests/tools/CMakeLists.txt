@@ -11,6 +11,12 @@ add_test(NAME cli_bad_inputs
     ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_inputs PROPERTIES LABELS unit)
 
+# Issue 25: refused commands keep earlier results, outputs are checked first, check's reasons.
+add_test(NAME cli_trust
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trust.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_trust PROPERTIES LABELS unit)
+
 # simulate -> simulate --plant replay -> estimate -> check through the real CLI.
 add_test(NAME cli_replay_roundtrip
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_roundtrip.sh $<TARGET_FILE:handover>

@@ -14,7 +14,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 # Values of the named column of a CSV, one a line.
 column() {
-  awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i; if (!c) exit 1; next }
+  awk -F, -v name="$2" '/^#/ && !header { next }
+                        !header { header = 1; for (i = 1; i <= NF; ++i) if ($i == name) c = i; if (!c) exit 1; next }
                         { print $c }' "$1"
 }
 
@@ -27,7 +28,7 @@ grep -q "kept as recorded_<name>" replay.txt || fail "no note of the kept estima
 grep -q "older recorded_\* columns (.*) are dropped" replay2.txt || fail "no note: $(cat replay2.txt)"
 
 for trace in replayed.csv replayed2.csv; do
-  duplicates="$(head -1 "$trace" | tr , '\n' | sort | uniq -d)"
+  duplicates="$(grep -v '^#' "$trace" | head -1 | tr , '\n' | sort | uniq -d)"
   [ -z "$duplicates" ] || fail "$trace has duplicate columns: $duplicates"
   for name in map_mode_index p_empty p_WAM2 p_both est_x est_vz captured_mass executive_phase; do
     cmp -s <(column run.csv "$name") <(column "$trace" "$name") || fail "$trace: $name differs from run.csv"

@@ -65,14 +65,24 @@ class Table:
     def _read(self, required_columns):
         path = self.path
         with open(path, newline="", encoding="utf-8") as file:
-            reader = csv.reader(file)
+            # Leading '#' lines carry what the trace was made with (docs/traces.md).
+            lines = file.read().splitlines(keepends=True)
+            skipped = 0
+            self.metadata = {}
+            while skipped < len(lines) and lines[skipped].startswith("#"):
+                key, colon, value = lines[skipped][1:].strip().partition(": ")
+                if colon and key and " " not in key:
+                    self.metadata[key] = value
+                skipped += 1
+            reader = csv.reader(lines[skipped:])
             header = next(reader, None)
             if not header:
                 raise InputError(path, "empty file; expected a CSV header", line=1)
             self.header = [name.strip() for name in header]
             missing = [name for name in required_columns if name not in self.header]
             if missing:
-                raise InputError(path, "missing column(s) " + ", ".join(missing), line=1)
+                raise InputError(path, "missing column(s) " + ", ".join(missing),
+                                 line=skipped + 1)
             self.rows = []
             self.lines = []
             for row in reader:
@@ -80,9 +90,9 @@ class Table:
                     continue
                 if len(row) != len(self.header):
                     raise InputError(path, f"{len(row)} fields, but the header has "
-                                     f"{len(self.header)}", line=reader.line_num)
+                                     f"{len(self.header)}", line=skipped + reader.line_num)
                 self.rows.append(row)
-                self.lines.append(reader.line_num)
+                self.lines.append(skipped + reader.line_num)
         if not self.rows:
             raise InputError(path, "no data rows")
 

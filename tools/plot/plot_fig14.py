@@ -31,7 +31,9 @@ def read_cells(path):
         parsed.append({"scenario": common.field(cell, "scenario", (str,), path, where),
                        "mass_kg": common.field(cell, "mass_kg", (int, float), path, where),
                        "mean": common.field(cell, "mean_error_percent", (int, float), path, where),
-                       "interval": interval})
+                       # A percentage's interval stays in [0, 100] (a Student-t interval
+                       # over few trials reaches outside it).
+                       "interval": [min(max(v, 0.0), 100.0) for v in interval]})
     return data, parsed
 
 

@@ -24,6 +24,22 @@ LEGEND_ABOVE = {"loc": "lower right", "bbox_to_anchor": (1, 1), "ncol": 3, "font
                 "frameon": False, "borderaxespad": 0.2}
 
 
+def online_estimates(table, modes):
+    """The estimate a trace recorded with the estimator in the loop carries (map_mode_index and
+    p_<mode> columns), in read_estimates' form; None when it carries none."""
+    if "map_mode_index" not in table.header or any(f"p_{m}" not in table.header for m in modes):
+        return None
+    indices = table.numbers("map_mode_index")
+    for index, line in zip(indices, table.lines):
+        if index not in range(len(modes)):
+            raise common.InputError(table.path, f"map_mode_index {index} is not a mode index",
+                                    line, "map_mode_index")
+    return {"time": numpy.array(table.numbers("time")),
+            "map_mode": [modes[int(index)] for index in indices],
+            "modes": modes,
+            "probabilities": numpy.array([table.numbers(f"p_{m}") for m in modes])}
+
+
 def read_trace(path, modes):
     table = common.Table(path, TRACE_COLUMNS)
     time = numpy.array(table.numbers("time"))
@@ -35,6 +51,8 @@ def read_trace(path, modes):
     for prefix in ("pos", "xd1", "xd2"):
         for axis in AXES:
             trace[f"{prefix}_{axis}"] = numpy.array(table.numbers(f"{prefix}_{axis}"))
+    trace["metadata"] = table.metadata
+    trace["online_estimates"] = online_estimates(table, modes)
     return trace
 
 
@@ -140,6 +158,9 @@ def main():
     estimates = read_estimates(arguments.estimates) if arguments.estimates else None
     modes = estimates["modes"] if estimates else common.DEFAULT_MODES
     trace = read_trace(arguments.trace, modes)
+    # Without an est.csv, the estimate the trace carries (recorded online) is drawn.
+    if not estimates and trace["online_estimates"]:
+        estimates = trace["online_estimates"]
 
     heights = [1, 1, 1, 0.8]
     if estimates or any(trace["mode"]):
@@ -157,8 +178,12 @@ def main():
         plot_probabilities(axes[5], estimates)
     axes[-1].set_xlabel("time [s]")
     axes[-1].set_xlim(trace["time"][0], trace["time"][-1])
+    metadata = trace["metadata"]
     title = arguments.title or os.path.basename(arguments.trace)
-    figure.suptitle(f"Hybrid estimation of WAM2's grasp mode: {title}", fontsize=14)
+    if not arguments.title and "scenario" in metadata and "object_mass_kg" in metadata:
+        title += f" ({metadata['scenario']}, {metadata['object_mass_kg']} kg)"
+    heading = "Hybrid estimation of WAM2's grasp mode" if estimates else "WAM2's true grasp mode"
+    figure.suptitle(f"{heading}: {title}", fontsize=14)
     common.save(figure, arguments.output, arguments.svg)
 
 
