@@ -105,7 +105,7 @@ def run_block(pairs, scratch, bin_dir):
         command = command.replace("/tmp/", scratch + "/tmp/")
         # Keep $? across the marker, so `echo $?` sees the documented command's status.
         script.append(f"__status=$?; echo '@@docs-test {index}@@'; (exit $__status)")
-        script.append(f"{command} 2>&1")
+        script.append(f"{{ {command}\n}} 2>&1")
     environment = dict(os.environ, PATH=bin_dir + os.pathsep + os.environ["PATH"])
     result = subprocess.run(["bash", "-c", "\n".join(script)], cwd=scratch, env=environment,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -28,7 +28,7 @@ grep -q "kept as recorded_<name>" replay.txt || fail "no note of the kept estima
 grep -q "older recorded_\* columns (.*) are dropped" replay2.txt || fail "no note: $(cat replay2.txt)"
 
 for trace in replayed.csv replayed2.csv; do
-  duplicates="$(grep -v '^#' "$trace" | head -1 | tr , '\n' | sort | uniq -d)"
+  duplicates="$(awk '!/^#/ { print; exit }' "$trace" | tr , '\n' | sort | uniq -d)"
   [ -z "$duplicates" ] || fail "$trace has duplicate columns: $duplicates"
   for name in map_mode_index p_empty p_WAM2 p_both est_x est_vz captured_mass executive_phase; do
     cmp -s <(column run.csv "$name") <(column "$trace" "$name") || fail "$trace: $name differs from run.csv"
