@@ -57,10 +57,11 @@ Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
     cell.estimator_steps += r.value("estimator_steps", 0L);
   }
   for (Fig14Cell& cell : summary.cells) {
-    const MeanInterval interval = mean_confidence_interval(cell.error_percent, options.confidence);
+    // A percentage lies in [0, 100]: the symmetric t interval is cut to it.
+    const MeanInterval interval = clip_to_support(
+        mean_confidence_interval(cell.error_percent, options.confidence), 0.0, 100.0);
     cell.mean_error_percent = interval.mean;
-    // A percentage is never negative: clip the symmetric t interval at 0.
-    cell.interval_low = std::max(0.0, interval.lower);
+    cell.interval_low = interval.lower;
     cell.interval_high = interval.upper;
   }
   return summary;
@@ -75,15 +76,20 @@ std::string map_error_by_scenario(const std::vector<TrialRecord>& records, uint6
           record.outcome.details["map_error_percent"].get<double>());
   std::ostringstream text;
   text << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
-       << " % Student-t interval (clipped at 0)\n";
+       << " % Student-t interval of the mean, cut to [0, 100] %";
+  const bool few = std::any_of(errors.begin(), errors.end(),
+                               [](const auto& scenario) { return scenario.second.size() < 10; });
+  if (few) text << " (under 10 trials it is wide and often cut)";
+  text << "\n";
   for (const auto& [scenario, values] : errors) {
     char line[160];
     if (values.size() < 2) {
       std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(), values[0]);
     } else {
-      const MeanInterval m = mean_confidence_interval(values, confidence);
+      const MeanInterval m =
+          clip_to_support(mean_confidence_interval(values, confidence), 0.0, 100.0);
       std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%zu trials)\n",
-                    scenario.c_str(), m.mean, std::max(m.lower, 0.0), m.upper, values.size());
+                    scenario.c_str(), m.mean, m.lower, m.upper, values.size());
     }
     text << line;
   }

@@ -6,7 +6,12 @@
 #include <iostream>
 
 #include "campaign/distributed_campaign.hpp"
+#include "campaign/statistics.hpp"
+#include "campaign/trial_log.hpp"
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/shipped_config.hpp"
+#include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
@@ -28,6 +33,16 @@ struct CampaignCommandOptions {
   FalsificationOptions falsification;
 };
 
+// Checks, before any work, that `directory`/`name` can be written: the directory is made if
+// missing (as the write would make it); an existing file there is replaced only when done.
+void check_output_file(const std::string& directory, const std::string& name) {
+  if (std::error_code ignored;
+      std::filesystem::exists(directory, ignored) && !std::filesystem::is_directory(directory))
+    throw InputError(directory, 0, "", "is not a directory; expected an output directory (-o)");
+  std::filesystem::create_directories(directory);
+  check_writable(directory + "/" + name);  // probes name.partial; an existing file is kept
+}
+
 TrialParameters with_overrides(TrialParameters parameters,
                                const std::vector<std::string>& overrides) {
   for (const std::string& item : overrides) {
@@ -47,16 +62,24 @@ TrialParameters with_overrides(TrialParameters parameters,
 }
 
 void run_one_trial(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+  if (!o.trace.empty()) check_writable(o.trace);  // before the trial, not after it
   const HandoverTrial trial =
       campaign.run(*o.trial, with_overrides(campaign.draw_parameters(*o.trial), o.overrides));
   std::cout << "Trial " << *o.trial << " (" << trial.scenario << "), task outcome "
             << (trial.run.outcome ? to_string(*trial.run.outcome) : "unknown") << ":\n";
+  // Requirements hold or fail; outcome.* indicators only say what happened.
   for (const auto& [name, holds] : trial.outcome.verdicts)
-    std::cout << "  " << (holds ? "holds  " : "FAILS  ") << name << '\n';
+    if (!is_indicator(name)) std::cout << "  " << (holds ? "holds  " : "FAILS  ") << name << '\n';
+  for (const auto& [name, happened] : trial.outcome.verdicts)
+    if (is_indicator(name) && happened)
+      std::cout << "  outcome " << name << " (an indicator the campaign counts, not a "
+                << "requirement)\n";
   if (!o.trace.empty()) {
     write_trace(trial.run.trace, o.trace);
     std::cout << "Trace written to " << o.trace << ".\n";
   }
+  // As `handover check`: exit 2 when a requirement fails.
+  if (any_requirement_failed(trial.outcome)) throw CLI::RuntimeError(2);
 }
 
 // kind: fig14: the paper's Fig. 14 as a campaign file (properties/fig14_config.hpp), on any
@@ -92,6 +115,7 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
   FalsificationOptions options = o.falsification;
   options.seed = campaign.config().seed;
   const uint64_t trial = o.trial.value_or(0);
+  check_output_file(o.output, "falsification.json");
   const CampaignFalsification found = falsify(campaign, o.falsify, trial, options);
   std::filesystem::create_directories(o.output);
   AtomicFile file(o.output + "/falsification.json");
