@@ -9,7 +9,7 @@ set_tests_properties(repository_layers repository_citations PROPERTIES LABELS un
 
 # The install tree: find_package(handover) from another project; the program relocatable.
 add_test(NAME repository_install
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR} "${CMAKE_CXX_FLAGS}")
 set_tests_properties(repository_install PROPERTIES LABELS unit)
 
 # Formatting by the root .clang-format (clang-format comes with scripts/setup.sh).

@@ -3,6 +3,7 @@
 # and the installed handover runs from wherever the prefix is moved, with its own configs.
 set -euo pipefail
 build="$1"
+flags="${2:-}"  # the build's CMAKE_CXX_FLAGS: a sanitizer build's libraries need them to link
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
@@ -26,7 +27,7 @@ int main(int, char** argv) {
 }
 CPP
 cmake -S "$scratch/consumer" -B "$scratch/consumer/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$scratch/moved" >/dev/null
+  -DCMAKE_PREFIX_PATH="$scratch/moved" "-DCMAKE_CXX_FLAGS=$flags" >/dev/null
 cmake --build "$scratch/consumer/build" >/dev/null
 modes=$("$scratch/consumer/build/consumer" "$scratch/moved/share/handover/configs/pha_model.yaml")
 [ "$modes" = "3 modes" ] || { echo "FAIL: the consumer read '$modes'" >&2; exit 1; }
