@@ -3,6 +3,7 @@ add_library(handover_core
   config.cpp
   config_overrides.cpp
   csv.cpp
+  edit_distance.cpp
   error.cpp
   impedance_parameters.cpp
   levenberg_marquardt.cpp

@@ -8,25 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/edit_distance.hpp"
 #include "tools/commands.hpp"
 #include "tools/version.hpp"
 
 namespace {
-
-// Edit distance (insertions, deletions, substitutions, adjacent swaps) between two words.
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i)
-    for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min(
-          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
 
 // The known word nearest to `word`, if it is near enough to be a typo of it.
 std::string nearest(const std::string& word, const std::vector<std::string>& known) {
@@ -34,7 +20,7 @@ std::string nearest(const std::string& word, const std::vector<std::string>& kno
   if (word.size() < 4) return best;  // "-x": every short name is one edit away
   size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
   for (const std::string& candidate : known) {
-    const size_t distance = edit_distance(word, candidate);
+    const size_t distance = handover::edit_distance(word, candidate);
     if (distance < best_distance) best = candidate, best_distance = distance;
   }
   return best;
