@@ -84,8 +84,8 @@ endif()
 
 if(HANDOVER_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "HANDOVER_BUILD_FUZZERS needs clang++ (libFuzzer); configure with "
-                        "-DCMAKE_CXX_COMPILER=clang++ or use scripts/fuzz.sh")
+    message(FATAL_ERROR "HANDOVER_BUILD_FUZZERS needs clang++ (libFuzzer): use the hardening "
+                        "preset (scripts/fuzz.sh) or configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   add_subdirectory(tests/fuzz)
 endif()

@@ -1,19 +1,16 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz with clang, ASan and UBSan into build-fuzz/ and runs
-# each for the given seconds (default 60) from its seed corpus; fails on the first crash, hang,
-# leak or sanitizer report. New inputs go to build-fuzz/corpus/<target>, crashers to
-# build-fuzz/crashes/<target>. Usage: scripts/fuzz.sh [seconds]
+# Builds the libFuzzer targets of tests/fuzz in the hardening preset (clang, ASan, UBSan; the
+# libraries instrumented with -fsanitize=fuzzer-no-link) into build-hardening/ and runs each for
+# the given seconds (default 60) from its seed corpus; fails on the first crash, hang, leak or
+# sanitizer report. New inputs go to build-hardening/corpus/<target>, crashers to
+# build-hardening/crashes/<target>. Usage: scripts/fuzz.sh [seconds]
 set -euo pipefail
 seconds="${1:-60}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="$root/build-fuzz"
+build="$root/build-hardening"
 
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++ -DHANDOVER_BUILD_FUZZERS=ON \
-  -DHANDOVER_BUILD_TESTS=OFF -DHANDOVER_BUILD_BENCHMARKS=OFF \
-  "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
-  >/dev/null
-cmake --build "$build" --target fuzzers -j "${FUZZ_JOBS:-1}"
+(cd "$root" && cmake --preset hardening >/dev/null)
+cmake --build "$build" --target fuzzers -j "${FUZZ_JOBS:-2}"
 # The targets are those tests/fuzz/CMakeLists.txt declares: the list is kept there only.
 mapfile -t targets < <(cd "$build/bin" && ls fuzz_* | sort)
 

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One test executable per source folder; each test file mirrors one source file.
-option(HANDOVER_BUILD_SLOW_TESTS "Build the tests labelled slow (the asan preset leaves them out)" ON)
+option(HANDOVER_BUILD_SLOW_TESTS "Build the tests labelled slow (the hardening preset leaves them out)" ON)
 
 function(handover_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES;ENVIRONMENT" ${ARGN})

@@ -1,5 +1,5 @@
 # libFuzzer targets, one per input parser (HANDOVER_BUILD_FUZZERS; scripts/fuzz.sh runs them).
-# The libraries are instrumented by the flags fuzz.sh passes (-fsanitize=fuzzer-no-link,...);
+# The libraries are instrumented by the hardening preset's flags (-fsanitize=fuzzer-no-link,...);
 # only the targets link libFuzzer's main.
 add_custom_target(fuzzers)
 function(handover_fuzzer name)

@@ -34,7 +34,7 @@ if(HANDOVER_WITH_MPI)
   add_test(NAME cli_mpi_campaign
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_campaign.sh $<TARGET_FILE:handover>
       ${PROJECT_SOURCE_DIR}/configs ${MPIEXEC_EXECUTABLE})
-  # Under the asan preset, LeakSanitizer reports what OpenMPI's libmpi and its dlopen'd
+  # Under the hardening preset, LeakSanitizer reports what OpenMPI's libmpi and its dlopen'd
   # components keep until exit (none of it handover's); leak checking stays on everywhere else.
   set_tests_properties(cli_mpi_campaign PROPERTIES LABELS unit PROCESSORS 2
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
