@@ -5,6 +5,7 @@ add_library(handover_properties
   campaign_config.cpp
   campaign_falsification.cpp
   counterexample.cpp
+  coverage.cpp
   estimate_signals.cpp
   fig14.cpp
   fig14_campaign.cpp

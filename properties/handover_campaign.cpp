@@ -13,6 +13,7 @@
 #include "core/random.hpp"
 #include "pha/scoring.hpp"
 #include "properties/counterexample.hpp"
+#include "properties/coverage.hpp"
 #include "properties/estimate_signals.hpp"
 
 namespace handover {
@@ -66,6 +67,15 @@ std::vector<NumberOverride> plant_overrides(const TrialParameters& parameters) {
   for (const auto& [name, value] : parameters)
     if (auto o = plant_override(name, value)) overrides.push_back(*o);
   return overrides;
+}
+
+// The fault kinds a trial's parameters switch on, for the coverage table.
+std::vector<std::string> active_faults(const TrialParameters& p) {
+  std::vector<std::string> kinds;
+  if (value_or(p, "fault.dropout_duration_s", 0.0) > 0.0) kinds.push_back("dropout");
+  if (value_or(p, "fault.glitch_magnitude_m", 0.0) != 0.0) kinds.push_back("glitch");
+  if (value_or(p, "fault.command_delay_s", 0.0) > 0.0) kinds.push_back("command delay");
+  return kinds;
 }
 
 SensorFaults trial_faults(const TrialParameters& p) {
@@ -160,12 +170,15 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   for (const TraceSample& s : result.run.trace.samples)
     truth.push_back(s.mode ? static_cast<int>(*s.mode) : -1);
   const EstimateScore score = score_estimates(result.run.estimates, truth, kGraspModeCount);
-  outcome.details = {{"scenario", result.scenario},
-                     {"parameters", parameters},
-                     {"task_outcome", std::string(to_string(task_outcome))},
-                     {"map_error_percent", score.map_error_percent},
-                     {"decision", result.run.decision_reason},
-                     {"robustness", robustness}};
+  outcome.details = {
+      {"scenario", result.scenario},
+      {"parameters", parameters},
+      {"task_outcome", std::string(to_string(task_outcome))},
+      {"map_error_percent", score.map_error_percent},
+      {"decision", result.run.decision_reason},
+      {"robustness", robustness},
+      {"faults", active_faults(parameters)},
+      {"command_outcomes", to_json(command_outcomes(result.run.trace, result.run.estimates))}};
   if (physical && !physical->transferred)
     outcome.details["physical_failure"] = {{"failure", physical->failure},
                                            {"cause", physical->cause}};

@@ -15,6 +15,7 @@
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
+#include "properties/coverage.hpp"
 #include "properties/fig14_campaign.hpp"
 #include "properties/fig14_config.hpp"
 #include "tools/commands.hpp"
@@ -111,6 +112,20 @@ void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses
             << " trials; written to " << o.output << "/fig14.json.\n";
 }
 
+// Which of the model's command outcomes the trials the estimates use realised, printed and
+// written to coverage.json.
+void report_coverage(const HandoverCampaign& campaign, const std::vector<TrialRecord>& records,
+                     uint64_t trials, const std::string& output) {
+  std::vector<TrialRecord> used;
+  for (const TrialRecord& record : records)
+    if (record.index < trials) used.push_back(record);
+  const Coverage coverage = coverage_from_records(used, PhaModel::load(campaign.config().model));
+  AtomicFile file(output + "/coverage.json");
+  file.stream() << coverage.to_json().dump(2) << '\n';
+  file.commit();
+  std::cout << coverage.table() << "Coverage written to " << output << "/coverage.json.\n";
+}
+
 void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
   FalsificationOptions options = o.falsification;
   options.seed = campaign.config().seed;
@@ -148,6 +163,7 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
   // The Fig. 14 quantity over the trials the estimates use (a sequential test discards later
   // ones), per scenario.
   std::cout << map_error_by_scenario(records, summary->trials, campaign.config().confidence);
+  report_coverage(campaign, records, summary->trials, o.output);
   const auto counterexample = worst_counterexample(campaign, records, campaign.config().shrink);
   // Trials that threw were recorded and listed (BriefReport); the campaign still fails.
   auto fail_on_errors = [&] {

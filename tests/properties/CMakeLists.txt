@@ -6,3 +6,6 @@ handover_test(test_properties_suite
 handover_test(test_properties_handover_campaign
   SOURCES test_handover_campaign.cpp
   LIBRARIES handover::properties)
+handover_test(test_properties_coverage
+  SOURCES test_coverage.cpp
+  LIBRARIES handover::properties)
