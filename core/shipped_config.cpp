@@ -23,8 +23,4 @@ std::string shipped_config(const std::string& file_name) {
   return shipped_data_dir("configs", "HANDOVER_CONFIG_DIR", HANDOVER_CONFIG_DIR) + "/" + file_name;
 }
 
-std::string shipped_model(const std::string& plant_name) {
-  return shipped_config(plant_name == "bullet" ? "pha_model_bullet.yaml" : "pha_model.yaml");
-}
-
 }  // namespace handover

@@ -13,9 +13,4 @@ std::string shipped_data_dir(const std::string& name, const char* environment_va
 // Path of a shipped config file: shipped_data_dir("configs", "HANDOVER_CONFIG_DIR", ...) / name.
 std::string shipped_config(const std::string& file_name);
 
-// The shipped PHA model for a plant: pha_model_bullet.yaml for the Bullet contact plant (the
-// grasp offset as a mode-entry state: its grasps keep WAM1's sag), pha_model.yaml (the paper's
-// eqs. 4-6, the hands coincide at the grasp) for every other plant.
-std::string shipped_model(const std::string& plant_name);
-
 }  // namespace handover

@@ -75,6 +75,10 @@ std::string default_task_path(const std::string& plant_name) {
   return shipped_config("task.yaml");
 }
 
+std::string default_model_path(const std::string& plant_name) {
+  return shipped_config(plant_name == "bullet" ? "pha_model_bullet.yaml" : "pha_model.yaml");
+}
+
 PlantChoice make_plant(const std::string& name, const std::string& config_path) {
   return PlantFactory(name, config_path).make();
 }

@@ -38,6 +38,11 @@ class PlantFactory {
 // The shipped task a plant runs when none is given: task.yaml, task_arm.yaml or task_bullet.yaml.
 std::string default_task_path(const std::string& plant_name);
 
+// The shipped PHA model for a plant: pha_model_bullet.yaml for the Bullet contact plant (the
+// grasp offset as a mode-entry state: its grasps keep WAM1's sag), pha_model.yaml (the paper's
+// eqs. 4-6, the hands coincide at the grasp) for every other plant.
+std::string default_model_path(const std::string& plant_name);
+
 // PlantFactory(name, config_path).make().
 PlantChoice make_plant(const std::string& name, const std::string& config_path);
 

@@ -2,7 +2,6 @@
 
 #include <functional>
 
-#include "core/shipped_config.hpp"
 #include "core/text_file.hpp"
 
 namespace handover {
@@ -21,7 +20,7 @@ Fig14Config Fig14Config::load(const std::string& path) {
   };
   c.plant = root.text_or("plant", c.plant);
   c.task = file_or("task", default_task_path(c.plant));
-  c.model = file_or("model", shipped_model(c.plant));
+  c.model = file_or("model", default_model_path(c.plant));
   c.plant_config = file_or("plant_config", "");
   try {
     c.built_plant = make_plant(c.plant, c.plant_config);

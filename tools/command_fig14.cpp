@@ -8,7 +8,6 @@
 #include <iostream>
 
 #include "core/atomic_file.hpp"
-#include "core/shipped_config.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/fig14_campaign.hpp"
 #include "tools/commands.hpp"
@@ -125,7 +124,7 @@ void add_fig14_command(CLI::App& app) {
                       "default: a temporary one, removed afterwards");
   command->callback([=] {
     check_writable(*output);
-    if (model_path->empty()) *model_path = shipped_model(*plant_name);
+    if (model_path->empty()) *model_path = default_model_path(*plant_name);
     const std::string task = task_path->empty() ? default_task_path(*plant_name) : *task_path;
     const PlantChoice choice = make_plant(*plant_name, *plant_config);
     const bool comparison = options->estimator == "all";

@@ -6,7 +6,6 @@
 
 #include "core/atomic_file.hpp"
 #include "core/csv.hpp"
-#include "core/shipped_config.hpp"
 #include "core/task.hpp"
 #ifdef HANDOVER_WITH_BULLET
 #include "plants/bullet/bullet_frames.hpp"
@@ -28,7 +27,7 @@ struct SimulateOptions {
   std::string plant = "endpoint";
   std::string config;
   std::string task;   // the plant's own shipped task when empty
-  std::string model;  // the plant's own shipped model when empty (shipped_model)
+  std::string model;  // the plant's own shipped model when empty (default_model_path)
   std::string policy;
   int k = 20;
   std::string output;
@@ -191,7 +190,7 @@ void add_simulate_command(CLI::App& app) {
     if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);
     // The estimator, like the paper's, knows the mass of the object it is handed.
-    if (options->model.empty()) options->model = shipped_model(options->plant);
+    if (options->model.empty()) options->model = default_model_path(options->plant);
     const DiscreteModel model = discretise(PhaModel::load(options->model, options->mass_kg));
     OnlineTrialOptions trial_options;
     trial_options.estimator_options.k = options->k;

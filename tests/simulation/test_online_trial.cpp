@@ -4,6 +4,7 @@
 #include "pha/kbest.hpp"
 #include "plants/bullet/bullet_plant.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
+#include "plants/plant_factory.hpp"
 #include "plants/replay/trace_plant.hpp"
 #include "simulation/online_trial.hpp"
 
@@ -174,8 +175,8 @@ TEST_F(OnlineTrialTest, ReplayingATrialsTraceReproducesItsEstimate) {
 TEST(OnlineTrialBullet, ThePhysicalOutcomeReadsEveryExecutiveBranch) {
   const BulletPlant plant(BulletPlantConfig::load(kConfigDir + "/plant_bullet.yaml"));
   const TaskConfig tasks = TaskConfig::load(kConfigDir + "/task_bullet.yaml");
-  ASSERT_EQ(shipped_model("bullet"), shipped_config("pha_model_bullet.yaml"));
-  const DiscreteModel model = discretise(PhaModel::load(shipped_model("bullet"), 2.05));
+  ASSERT_EQ(default_model_path("bullet"), shipped_config("pha_model_bullet.yaml"));
+  const DiscreteModel model = discretise(PhaModel::load(default_model_path("bullet"), 2.05));
   for (const auto& [scenario, phase, transferred] :
        {std::tuple{"stuck", ExecutivePhase::aborting, false},
         std::tuple{"transfer", ExecutivePhase::delivering, true},
