@@ -54,8 +54,7 @@ std::vector<CommandOutcome> command_outcomes(const Trace& trace,
     size_t reach = std::min(s.size(), 2 * window.end - window.begin);
     if (w + 1 < windows.size()) reach = std::min(reach, windows[w + 1].begin);
     const GraspMode from = mode[window.begin > 0 ? window.begin - 1 : 0];
-    CommandOutcome outcome{
-        std::string(to_string(window.command)), name(from), name(from), s[window.begin].time_s, {}};
+    CommandOutcome outcome{std::string(to_string(window.command)), name(from), name(from), 0.0, {}};
     size_t start = window.begin;
     for (size_t c = 0; c < changes.size(); ++c)
       if (!claimed[c] && changes[c] >= window.begin && changes[c] < reach) {
@@ -64,6 +63,7 @@ std::vector<CommandOutcome> command_outcomes(const Trace& trace,
         outcome.to = name(mode[start]);
         break;
       }
+    outcome.start_s = s[start].time_s;
     outcome.caught_after_s = caught_after(start, mode[start]);
     outcomes.push_back(outcome);
   }

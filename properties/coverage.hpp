@@ -21,9 +21,10 @@ namespace handover {
 struct CommandOutcome {
   std::string command;
   std::string from, to;  // true grasp modes before the command and after it acted
-  double start_s = 0.0;  // the window's start, or the change's time for no command
-  // From the start (the true change, when the mode changed) until the MAP mode first equals
-  // `to`, searched up to the next true change; none when it never did.
+  // When the outcome took effect: the true change, or the window's start when the mode stayed.
+  double start_s = 0.0;
+  // From start_s until the MAP mode first equals `to`, searched up to the next true change;
+  // none when it never did.
   std::optional<double> caught_after_s;
 };
 

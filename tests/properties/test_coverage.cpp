@@ -61,7 +61,7 @@ TEST(CommandOutcomes, NamesEachCommandsTrueOutcomeAndWhenTheMapModeCaughtIt) {
   EXPECT_EQ(outcomes[0].command, "WAM2-CLOSE");
   EXPECT_EQ(outcomes[0].from, "empty");
   EXPECT_EQ(outcomes[0].to, "both");
-  EXPECT_DOUBLE_EQ(outcomes[0].start_s, 1.5);
+  EXPECT_DOUBLE_EQ(outcomes[0].start_s, 1.8);  // the true change, inside the window
   ASSERT_TRUE(outcomes[0].caught_after_s);
   EXPECT_NEAR(*outcomes[0].caught_after_s, 0.2, 1e-12);
   EXPECT_EQ(outcomes[1].command, "WAM1-OPEN");
@@ -84,6 +84,7 @@ TEST(CommandOutcomes, AModeThatStaysIsCaughtWhenTheMapModeShowsIt) {
   ASSERT_EQ(outcomes.size(), 1u);
   EXPECT_EQ(outcomes[0].from, "both");
   EXPECT_EQ(outcomes[0].to, "both");
+  EXPECT_DOUBLE_EQ(outcomes[0].start_s, 1.0);  // the window's start: nothing changed
   EXPECT_NEAR(*outcomes[0].caught_after_s, 2.4, 1e-12);
 }
 
