@@ -30,6 +30,12 @@ struct TransferOutcome {
   std::string cause;         // the physical reason, with its numbers
 };
 
+// An extra column a plant writes when it knows whether WAM1's hand holds the object (1) or not
+// (0), as a contact plant does. WAM2's grasp mode cannot tell "WAM1 still has it" from "nobody
+// has it" when WAM2's hand is empty; without this column an empty WAM2 at an abort means the
+// object fell, as on plants that follow the task's outcome table.
+inline constexpr const char* kWam1HoldsColumn = "wam1_holds_object";
+
 class PlantState {
  public:
   virtual ~PlantState() = default;

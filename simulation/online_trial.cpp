@@ -209,15 +209,23 @@ TaskOutcome classify_outcome(const Trace& trace) {
   auto phase = [&](size_t row) {
     return static_cast<ExecutivePhase>(std::lround(trace.extra(row, phase_column)));
   };
+  // Dropped: in neither hand. WAM2 empty with WAM1 still holding the object (a contact plant's
+  // pull-away can draw it out of WAM2's hand when WAM1 did not let go) is not a drop.
+  const int wam1_column = trace.extra_column(kWam1HoldsColumn);
+  auto dropped_or_safe = [&](size_t row) {
+    const bool wam1_holds = wam1_column >= 0 && trace.extra(row, wam1_column) > 0.5;
+    return *trace.samples[row].mode == GraspMode::empty && !wam1_holds
+               ? TaskOutcome::dropped
+               : TaskOutcome::aborted_safely;
+  };
   for (size_t row = 0; row < trace.samples.size(); ++row) {
     const ExecutivePhase p = phase(row);
     if (p == ExecutivePhase::scripted || p == ExecutivePhase::waiting) continue;
     const GraspMode mode = *trace.samples[row].mode;
-    if (p == ExecutivePhase::aborting)
-      return mode == GraspMode::empty ? TaskOutcome::dropped : TaskOutcome::aborted_safely;
+    if (p == ExecutivePhase::aborting) return dropped_or_safe(row);
     if (p == ExecutivePhase::retreating) {
       if (mode == GraspMode::both) return TaskOutcome::unsafe;  // backing away from WAM1's grip
-      return mode == GraspMode::empty ? TaskOutcome::dropped : TaskOutcome::aborted_safely;
+      return dropped_or_safe(row);
     }
     // Delivering: WAM2 must hold the object alone from here until its WAM2-OPEN.
     if (mode != GraspMode::WAM2) return TaskOutcome::unsafe;

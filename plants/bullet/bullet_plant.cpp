@@ -127,7 +127,8 @@ std::vector<std::string> BulletPlant::extra_columns() const {
                                       "wam1_friction",       "wam2_friction",
                                       "wam1_grip_force_N",   "wam2_grip_force_N",
                                       "object_mass_kg",      "wam1_stuck_closed",
-                                      "wam1_pads_shut",      "wam2_pads_shut"};
+                                      "wam1_pads_shut",      "wam2_pads_shut",
+                                      kWam1HoldsColumn};
   columns.insert(columns.end(), true_state_columns().begin(), true_state_columns().end());
   return columns;
 }
@@ -252,24 +253,26 @@ PlantSample BulletPlant::do_sample(PlantState& plant_state, const Task& task) co
   const Eigen::Quaterniond q(truth.object_pose.linear());
   const Eigen::Vector3d p = truth.object_pose.translation();
   const BulletTrialPhysics& physics = s.physics;
-  out.extras = {truth.normal_force_N[0],
-                truth.normal_force_N[1],
-                p.x(),
-                p.y(),
-                p.z(),
-                q.w(),
-                q.x(),
-                q.y(),
-                q.z(),
-                (s.models[1].tool_position_m(angles) - truth.tool_position_m[1]).norm(),
-                physics.friction[0],
-                physics.friction[1],
-                physics.grip_force_N[0],
-                physics.grip_force_N[1],
-                physics.object_mass_kg,
-                physics.wam1_stuck_closed ? 1.0 : 0.0,
-                s.pads[0].shut ? 1.0 : 0.0,
-                s.pads[1].shut ? 1.0 : 0.0};
+  out.extras = {
+      truth.normal_force_N[0],
+      truth.normal_force_N[1],
+      p.x(),
+      p.y(),
+      p.z(),
+      q.w(),
+      q.x(),
+      q.y(),
+      q.z(),
+      (s.models[1].tool_position_m(angles) - truth.tool_position_m[1]).norm(),
+      physics.friction[0],
+      physics.friction[1],
+      physics.grip_force_N[0],
+      physics.grip_force_N[1],
+      physics.object_mass_kg,
+      physics.wam1_stuck_closed ? 1.0 : 0.0,
+      s.pads[0].shut ? 1.0 : 0.0,
+      s.pads[1].shut ? 1.0 : 0.0,
+      truth.normal_force_N[0] > config_.contact_mode.normal_force_threshold_N ? 1.0 : 0.0};
   append_true_state(
       truth.tool_position_m[1],
       s.models[1].position_jacobian(truth.joint_angles_rad[1]) * s.scene.joint_rates_rad_per_s(1),

@@ -1,5 +1,6 @@
 handover_test(test_plants_bullet
   SOURCES test_bullet_scene.cpp test_contact_mode.cpp test_bullet_plant_config.cpp
+    test_transfer_outcome.cpp
   LIBRARIES handover::plants)
 # A 12 s run with the estimator in the loop, written as a frames file.
 handover_test(test_plants_bullet_frames
