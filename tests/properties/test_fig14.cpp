@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "plants/endpoint/endpoint_plant.hpp"
 #include "properties/fig14_campaign.hpp"
 #include "support/temp_dir.hpp"
@@ -27,19 +29,23 @@ class Fig14 : public ::testing::Test {
   testing::TempDir temp;
 };
 
-// The paper's findings on seeded endpoint-plant trials (20 per cell, seed 2026).
+// The paper's findings on seeded endpoint-plant trials (300 per cell, seed 2026), in every
+// scenario: the heavy object is tracked almost perfectly, and the error grows as the mass
+// falls, each lighter cell's interval wholly above the next heavier one's.
 TEST_F(Fig14, HeavyObjectIsTrackedAlmostPerfectlyAndErrorsGrowAsMassFalls) {
   Fig14Options options;
-  options.masses_kg = {0.55, 2.05};
-  options.trials = 20;
+  options.trials = 300;  // at 100, missed at 1.175 and 2.05 kg differ by 0.01 points
   options.seed = 2026;
   const Fig14Summary summary = run(options, "out");
-  for (const std::string& scenario : options.scenarios)
-    EXPECT_LE(cell(summary, scenario, 2.05).mean_error_percent, 2.0) << scenario;
-  for (const std::string scenario : {"missed", "stuck"})
-    EXPECT_GT(cell(summary, scenario, 0.55).mean_error_percent,
-              cell(summary, scenario, 2.05).mean_error_percent)
-        << scenario;
+  std::cout << summary.table();
+  for (const std::string& scenario : options.scenarios) {
+    const Fig14Cell &light = cell(summary, scenario, 0.55),
+                    &middle = cell(summary, scenario, 1.175),
+                    &heavy = cell(summary, scenario, 2.05);
+    EXPECT_LE(heavy.mean_error_percent, 2.0) << scenario;
+    EXPECT_GT(light.interval_low, middle.interval_high) << scenario;
+    EXPECT_GT(middle.interval_low, heavy.interval_high) << scenario;
+  }
 }
 
 TEST_F(Fig14, SameNumbersForAnyThreadCount) {

@@ -35,7 +35,9 @@ TEST(BulletTransfer, SucceedsInAtLeast95PercentOf200SeededTrials) {
   const ProbabilityInterval interval = clopper_pearson_interval(successes, kTrials, 0.95);
   std::printf("transfer: %d / %d, 95 %% Clopper-Pearson [%.4f, %.4f]\n", successes, kTrials,
               interval.lower, interval.upper);
-  EXPECT_GE(successes, 0.95 * kTrials);
+  // "At least 95 %" at 95 % confidence: the interval's lower bound, not the point estimate
+  // (190 of 200 would pass the point estimate with a lower bound of 0.910).
+  EXPECT_GE(interval.lower, 0.95);
 }
 
 TEST(BulletTransfer, FailureScenariosAreReadWithTheirCauses) {
