@@ -1,5 +1,6 @@
-// handover plot, run as a user runs it: the figures have their pixel sizes, and bad inputs give
-// one clear message, a non-zero exit and no PNG.
+// handover plot, run as a user runs it: the figures have their pixel sizes and draw their series
+// (colours read back from the PNG), and bad inputs give one clear message, a non-zero exit and
+// no PNG.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "support/temp_dir.hpp"
 #include "tools/run_process.hpp"
@@ -18,6 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kData = HANDOVER_TEST_DATA_DIR;
+// Colours the figures draw in (matplotlib's tab10 and the probability areas' blends).
+const std::string kBlue = "1f77b4", kGreen = "2ca02c", kRed = "d62728";
+const std::string kBothFill = "ff9232", kWam2Fill = "418bbf";
 
 struct PixelSize {
   uint32_t width = 0, height = 0;
@@ -40,6 +46,13 @@ std::optional<PixelSize> png_size(const std::string& path) {
   };
   return PixelSize{big_endian(16), big_endian(20)};
 }
+
+// What a figure drew, read back by tests/tools/png_colours.py: the fraction of pixels of each
+// colour asked for, and of inked pixels (not white or pale).
+struct Ink {
+  std::vector<double> colours;
+  double inked = 0.0;
+};
 
 // Sets an environment variable for one test (the CLI's children inherit it).
 class ScopedEnvironment {
@@ -101,6 +114,25 @@ class PlotCommand : public ::testing::Test {
                                                frame(0.1, R"("WAM1-CLOSE")") + "]}");
   }
 
+  // The ink of the PNG at output_; colours as RRGGBB.
+  Ink ink(const std::vector<std::string>& colours = {}) {
+    const std::string listing = directory_.file("ink.txt");
+    std::vector<std::string> argv = {HANDOVER_PYTHON, "-B", HANDOVER_PNG_COLOURS, output_, listing};
+    argv.insert(argv.end(), colours.begin(), colours.end());
+    const ProcessResult result = run_process(argv);
+    EXPECT_EQ(result.exit_code, 0) << result.error_output;
+    std::ifstream in(listing);
+    Ink out;
+    for (double value; in >> value;) out.colours.push_back(value);
+    if (out.colours.size() != colours.size() + 1) {
+      ADD_FAILURE() << "png_colours.py listed " << out.colours.size() << " numbers";
+      return out;
+    }
+    out.inked = out.colours.back();
+    out.colours.pop_back();
+    return out;
+  }
+
   testing::TempDir directory_;
   std::string output_ = directory_.file("out.png");
 };
@@ -110,12 +142,24 @@ TEST_F(PlotCommand, DrawsARunWithItsEstimates) {
                                      "--title", "transfer, 2.05 kg"});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1200, 1200}));
+  // The mode probabilities' stacked areas (both orange, WAM2 blue) and x_d1's green line.
+  const Ink drawn = ink({kBothFill, kWam2Fill, kGreen});
+  EXPECT_GT(drawn.colours[0], 0.01);
+  EXPECT_GT(drawn.colours[1], 0.01);
+  EXPECT_GT(drawn.colours[2], 0.001);
+  EXPECT_GT(drawn.inked, 0.1);
 }
 
 TEST_F(PlotCommand, DrawsATraceAloneAndAnSvgBesideIt) {
   const ProcessResult result = plot({kData + "/trace.csv", "-o", output_, "--svg"});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1200, 1200}));
+  // No estimates, so no probability areas; the set points and the trace are drawn.
+  const Ink drawn = ink({kBothFill, kWam2Fill, kGreen});
+  EXPECT_LT(drawn.colours[0], 0.0005);
+  EXPECT_LT(drawn.colours[1], 0.0005);
+  EXPECT_GT(drawn.colours[2], 0.001);
+  EXPECT_GT(drawn.inked, 0.02);
   EXPECT_TRUE(fs::exists(directory_.file("out.svg")));
 }
 
@@ -123,12 +167,20 @@ TEST_F(PlotCommand, DrawsFig14FromSeveralFiles) {
   const ProcessResult result = plot({kData + "/fig14.json", kData + "/fig14.json", "-o", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1000, 650}));
+  const Ink drawn = ink({kBlue, kGreen});  // a colour per file
+  EXPECT_GT(drawn.colours[0], 0.0005);
+  EXPECT_GT(drawn.colours[1], 0.0005);
+  EXPECT_GT(drawn.inked, 0.01);
 }
 
 TEST_F(PlotCommand, DrawsACampaignWithRobustness) {
   const ProcessResult result = plot({"campaign", kData + "/campaign", "-o", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1200, 700}));
+  const Ink drawn = ink({kBlue, kRed});  // the probability bars and the failing robustness
+  EXPECT_GT(drawn.colours[0], 0.01);
+  EXPECT_GT(drawn.colours[1], 0.002);
+  EXPECT_GT(drawn.inked, 0.03);
 }
 
 TEST_F(PlotCommand, DrawsACampaignWithoutATrialLog) {
@@ -137,6 +189,7 @@ TEST_F(PlotCommand, DrawsACampaignWithoutATrialLog) {
   const ProcessResult result = plot({"campaign", directory_.file("campaign"), "-o", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1200, 700}));
+  EXPECT_GT(ink({kBlue}).colours[0], 0.001);  // the probability bars, from the summary alone
 }
 
 TEST_F(PlotCommand, RejectsAMissingInput) {
@@ -209,6 +262,10 @@ TEST_F(PlotCommand, CompareDrawsBothTracesTheirDifferenceAndTheLag) {
       compare({kData + "/trace.csv", kData + "/trace.csv", "--plot", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{1400, 900}));
+  const Ink drawn = ink({kRed, kBlue});
+  EXPECT_GT(drawn.colours[0], 0.0005);
+  EXPECT_GT(drawn.colours[1], 0.0002);
+  EXPECT_GT(drawn.inked, 0.02);
 }
 
 TEST_F(PlotCommand, CompareRejectsANonPngPlotBeforeComparing) {
@@ -237,6 +294,7 @@ TEST_F(PlotCommand, PlotFramesDrawsBothViewsAtEachInstant) {
   ProcessResult result = plot_frames({frames, "-o", output_, "--times", "0,0.1"});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
   EXPECT_EQ(png_size(output_), (PixelSize{680, 720}));
+  EXPECT_GT(ink().inked, 0.02);  // pads, object and arms in both views
   // By default, the end of each command's window: the one frame under WAM1-CLOSE.
   result = plot_frames({frames, "-o", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
