@@ -71,25 +71,27 @@ TEST(BulletPlant, EachHandActsInsideItsWindowLeavingItsClosingTime) {
 
 class BulletScenario : public testing::TestWithParam<std::string> {};
 
+// Timed from the task's windows, not from what the hands did: a hand that ignores a command
+// leaves the old mode after the window and fails.
 TEST_P(BulletScenario, ContactModeFollowsTheExpectedSequence) {
   const Task t = task(GetParam());
   const BulletPlantConfig& config = plant().config();
+  // After its window a command's change has happened: the hand acts inside the window (above),
+  // then its pads close and the contact reading debounces.
   const double allowance_s = config.hand.closing_time_s + config.contact_mode.debounce_s + 0.4;
   const double period = config.arms.sample_period_s;
   const Trace trace = simulate(plant(), t, {2.05, 1, 0}, period);
   int checked = 0;
+  double longest_window_s = 0.0;
   for (const TraceSample& sample : trace.samples) {
     GraspMode expected = t.initial_mode;
     bool near_change = false;
     for (const CommandWindow& window : t.commands) {
       if (window.start_s > sample.time_s) break;
-      const double acted = acted_at(trace, commanded_hand(window.command),
-                                    shuts_hand(window.command), window.start_s) -
-                           period;
+      longest_window_s = std::max(longest_window_s, window.duration_s);
       const GraspMode next = t.outcomes.after(window.command, expected);
       if (next == expected) continue;
-      if (sample.time_s < acted) continue;  // the hand has not acted yet
-      if (sample.time_s < acted + allowance_s) near_change = true;
+      if (sample.time_s < window.start_s + window.duration_s + allowance_s) near_change = true;
       expected = next;
     }
     if (near_change) continue;
@@ -97,8 +99,10 @@ TEST_P(BulletScenario, ContactModeFollowsTheExpectedSequence) {
     ASSERT_TRUE(sample.mode.has_value());
     EXPECT_EQ(*sample.mode, expected) << GetParam() << " at " << sample.time_s << " s";
   }
-  // At most (allowance + one period) / period samples skipped per change; transfer has three.
-  const int per_change = static_cast<int>(std::ceil((allowance_s + period) / period)) + 1;
+  // At most (window + allowance + one period) / period samples skipped per change; transfer
+  // has three.
+  const int per_change =
+      static_cast<int>(std::ceil((longest_window_s + allowance_s + period) / period)) + 1;
   EXPECT_GE(checked, static_cast<int>(trace.samples.size()) - 3 * per_change);
 }
 
