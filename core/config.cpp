@@ -226,8 +226,13 @@ std::vector<ConfigMap> ConfigMap::map_list(const std::string& key) const {
 std::vector<std::string> ConfigMap::keys() const {
   std::vector<std::string> names;
   for (const auto& entry : node_) {
-    names.push_back(key_text(entry.first, *file_, path_));
-    used_.insert(names.back());
+    const std::string key = key_text(entry.first, *file_, path_);
+    // yaml-cpp keeps both entries of a repeated key but finds only the first by name.
+    if (std::find(names.begin(), names.end(), key) != names.end())
+      throw InputError(*file_, line_of(entry.first), field(key),
+                       "given twice in this mapping; give each name once");
+    names.push_back(key);
+    used_.insert(key);
   }
   return names;
 }

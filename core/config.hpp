@@ -46,7 +46,8 @@ class ConfigMap {
   Eigen::MatrixXd matrix(const std::string& key, int rows, int cols) const;
   ConfigMap map(const std::string& key) const;
   std::vector<ConfigMap> map_list(const std::string& key) const;
-  // The keys of this mapping, in file order (for maps keyed by name).
+  // The keys of this mapping, in file order (for maps keyed by name); a key given twice is an
+  // error at its second line.
   std::vector<std::string> keys() const;
 
   // Throws for the first key that no accessor read.

@@ -14,17 +14,7 @@
 
 namespace {
 
-// The known word nearest to `word`, if it is near enough to be a typo of it.
-std::string nearest(const std::string& word, const std::vector<std::string>& known) {
-  std::string best;
-  if (word.size() < 4) return best;  // "-x": every short name is one edit away
-  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
-  for (const std::string& candidate : known) {
-    const size_t distance = handover::edit_distance(word, candidate);
-    if (distance < best_distance) best = candidate, best_distance = distance;
-  }
-  return best;
-}
+using handover::nearest;
 
 std::vector<std::string> subcommand_names(const CLI::App& app) {
   std::vector<std::string> names;

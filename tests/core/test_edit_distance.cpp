@@ -28,5 +28,13 @@ TEST(EditDistance, IsSymmetric) {
       EXPECT_EQ(edit_distance(a, b), edit_distance(b, a)) << a << " " << b;
 }
 
+TEST(EditDistance, NearestSuggestsOnlyATypo) {
+  const std::vector<std::string> known = {"task.safe", "outcome.unsafe", "estimator.captured_mass"};
+  EXPECT_EQ(nearest("task.saf", known), "task.safe");
+  EXPECT_EQ(nearest("estimator.captured_mas", known), "estimator.captured_mass");
+  EXPECT_EQ(nearest("controller.tracking_bound", known), "");  // nothing like it
+  EXPECT_EQ(nearest("saf", {"safe"}), "");                     // too short to tell
+}
+
 }  // namespace
 }  // namespace handover
