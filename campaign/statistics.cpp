@@ -5,6 +5,8 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/beta.hpp>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -38,20 +40,42 @@ double normal_quantile(double confidence) {
   return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
 }
 
+// The Clopper-Pearson bounds for k successes in n trials, k real in [0, n].
+ProbabilityInterval clopper_pearson_bounds(double k, double n, double confidence) {
+  const double alpha = 1.0 - confidence;
+  ProbabilityInterval interval;
+  if (k > 0.0) interval.lower = boost::math::ibeta_inv(k, n - k + 1.0, alpha / 2.0);
+  if (k < n) interval.upper = boost::math::ibeta_inv(k + 1.0, n - k, 1.0 - alpha / 2.0);
+  return interval;
+}
+
+// The smallest n ≥ 1 at which `enough` holds, for a condition that, once it holds, holds for
+// every larger n; none if it does not hold at `limit`. Doubles from `start` past the answer,
+// then bisects between a failing and a passing n.
+std::optional<uint64_t> smallest_sufficient(const std::function<bool(uint64_t)>& enough,
+                                            uint64_t start, uint64_t limit) {
+  uint64_t passing = std::clamp<uint64_t>(start, 2, limit);
+  while (!enough(passing)) {
+    if (passing == limit) return std::nullopt;
+    passing = std::min(limit, 2 * passing);
+  }
+  uint64_t failing = 1;
+  if (enough(failing)) return failing;
+  while (passing - failing > 1) {
+    const uint64_t middle = failing + (passing - failing) / 2;
+    (enough(middle) ? passing : failing) = middle;
+  }
+  return passing;
+}
+
 }  // namespace
 
 ProbabilityInterval clopper_pearson_interval(uint64_t successes, uint64_t trials,
                                              double confidence) {
   check_confidence(confidence);
   check_counts(successes, trials);
-  const double alpha = 1.0 - confidence;
-  const auto k = static_cast<double>(successes);
-  const auto n = static_cast<double>(trials);
-  ProbabilityInterval interval;
-  if (successes > 0) interval.lower = boost::math::ibeta_inv(k, n - k + 1.0, alpha / 2.0);
-  if (successes < trials)
-    interval.upper = boost::math::ibeta_inv(k + 1.0, n - k, 1.0 - alpha / 2.0);
-  return interval;
+  return clopper_pearson_bounds(static_cast<double>(successes), static_cast<double>(trials),
+                                confidence);
 }
 
 ProbabilityInterval wilson_interval(uint64_t successes, uint64_t trials, double confidence) {
@@ -95,17 +119,26 @@ uint64_t clopper_pearson_sample_size(double half_width, double confidence) {
   const auto narrow_enough = [&](uint64_t trials) {
     return clopper_pearson_interval(trials / 2, trials, confidence).half_width() <= half_width;
   };
-  // The worst-case half-width shrinks with n, so bisect between a failing and a passing n. The
-  // Hoeffding n is a passing start in practice; doubling covers any case where it is not.
-  uint64_t failing = 1;
-  uint64_t passing = std::max<uint64_t>(2, hoeffding_sample_size(half_width, confidence));
-  while (!narrow_enough(passing)) passing *= 2;
-  if (narrow_enough(failing)) return failing;
-  while (passing - failing > 1) {
-    const uint64_t middle = failing + (passing - failing) / 2;
-    (narrow_enough(middle) ? passing : failing) = middle;
+  // The worst-case half-width shrinks with n; the Hoeffding n is a passing start in practice.
+  return *smallest_sufficient(narrow_enough, hoeffding_sample_size(half_width, confidence),
+                              std::numeric_limits<uint64_t>::max() / 2);
+}
+
+std::optional<uint64_t> clopper_pearson_trials_to_decide(double rate, double threshold,
+                                                         double confidence) {
+  check_confidence(confidence);
+  if (!(rate >= 0.0 && rate <= 1.0 && threshold >= 0.0 && threshold <= 1.0)) {
+    throw std::invalid_argument("a rate and a threshold must lie in [0, 1], got " +
+                                std::to_string(rate) + " and " + std::to_string(threshold));
   }
-  return passing;
+  if (rate == threshold) return std::nullopt;  // the interval always holds the rate
+  const auto decided = [&](uint64_t trials) {
+    const auto n = static_cast<double>(trials);
+    const ProbabilityInterval interval = clopper_pearson_bounds(rate * n, n, confidence);
+    return rate > threshold ? interval.lower >= threshold : interval.upper < threshold;
+  };
+  // As n grows the bounds close in on the rate, so once decided it stays decided.
+  return smallest_sufficient(decided, 2, uint64_t{1} << 40);
 }
 
 MeanInterval clip_to_support(MeanInterval interval, double low, double high) {

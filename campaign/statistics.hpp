@@ -3,6 +3,7 @@
 // satisfaction probability p (successes k out of n independent trials), and a confidence
 // interval for a mean (the mean-of-percentages plots).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace handover {
@@ -42,5 +43,13 @@ uint64_t hoeffding_sample_size(double half_width, double confidence);
 // Smallest n whose Clopper-Pearson interval at the worst case k = ⌊n/2⌋ has half-width ≤ ε.
 // Smaller than the Hoeffding n (≈ z²/(4ε²) instead of ln(2/δ)/(2ε²)).
 uint64_t clopper_pearson_sample_size(double half_width, double confidence);
+
+// Smallest n whose Clopper-Pearson interval, were the successes the fraction `rate` of n (as a
+// real number, so the bounds grow smoothly with n), lies on rate's side of `threshold`: its lower
+// bound at least the threshold when rate > threshold, its upper bound below it when rate <
+// threshold. The trials that would likely decide "p ≥ threshold" if the observed rate held.
+// None when no number of trials would (rate = threshold) or it would take over 2⁴⁰ (10¹²).
+std::optional<uint64_t> clopper_pearson_trials_to_decide(double rate, double threshold,
+                                                         double confidence);
 
 }  // namespace handover

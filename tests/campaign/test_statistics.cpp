@@ -98,6 +98,51 @@ TEST(SampleSize, ClopperPearsonWorstCaseHalfWidthShrinksWithN) {
   }
 }
 
+// All n trials held: the lower bound is (α/2)^(1/n), at least 0.99 from n = ⌈ln 0.025 / ln 0.99⌉
+// = ⌈367.04⌉ on. None held: the upper bound 1 − (α/2)^(1/n) is below 0.1 from n = ⌈35.01⌉ on.
+TEST(TrialsToDecide, MatchClosedFormsAtTheEdges) {
+  EXPECT_EQ(clopper_pearson_trials_to_decide(1.0, 0.99, 0.95), 368u);
+  EXPECT_EQ(clopper_pearson_trials_to_decide(0.0, 0.1, 0.95), 36u);
+}
+
+// At rate 1/2 the successes are whole at even n, where the real interval is the campaign's own:
+// the answer lies within two of the first even n whose interval excludes the threshold.
+TEST(TrialsToDecide, AgreeWithAScanOfTheCampaignsIntervals) {
+  for (double threshold : {0.3, 0.45, 0.6, 0.58}) {
+    uint64_t scanned = 2;
+    auto decided = [&](uint64_t n) {
+      const ProbabilityInterval interval = clopper_pearson_interval(n / 2, n, 0.95);
+      return threshold < 0.5 ? interval.lower >= threshold : interval.upper < threshold;
+    };
+    while (!decided(scanned)) scanned += 2;
+    const std::optional<uint64_t> found = clopper_pearson_trials_to_decide(0.5, threshold, 0.95);
+    ASSERT_TRUE(found.has_value()) << threshold;
+    EXPECT_LE(*found, scanned) << threshold;
+    EXPECT_GE(*found + 2, scanned) << threshold;
+  }
+}
+
+TEST(TrialsToDecide, NoneWhenTheRateIsTheThresholdOrTheGapTooSmall) {
+  EXPECT_FALSE(clopper_pearson_trials_to_decide(0.96, 0.96, 0.95).has_value());
+  EXPECT_FALSE(clopper_pearson_trials_to_decide(1.0, 1.0, 0.95).has_value());
+  // About z²/4 / 1e-18 ≈ 1e18 trials, beyond the 2⁴⁰ it searches.
+  EXPECT_FALSE(clopper_pearson_trials_to_decide(0.5, 0.5 + 1e-9, 0.95).has_value());
+  EXPECT_THROW(clopper_pearson_trials_to_decide(0.5, 1.5, 0.95), std::invalid_argument);
+  EXPECT_THROW(clopper_pearson_trials_to_decide(0.5, std::nan(""), 0.95), std::invalid_argument);
+}
+
+TEST(TrialsToDecide, TheBoundsAtAFixedRateCloseInWithN) {
+  // The bisection in clopper_pearson_trials_to_decide relies on this.
+  double previous_lower = 0.0, previous_upper = 1.0;
+  for (uint64_t n = 2; n <= 3000; n += 2) {
+    const ProbabilityInterval interval = clopper_pearson_interval(n / 2, n, 0.95);
+    ASSERT_GT(interval.lower, previous_lower) << "n = " << n;
+    ASSERT_LT(interval.upper, previous_upper) << "n = " << n;
+    previous_lower = interval.lower;
+    previous_upper = interval.upper;
+  }
+}
+
 }  // namespace
 }  // namespace handover
 
