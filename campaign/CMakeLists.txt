@@ -1,5 +1,6 @@
 # The generic Monte-Carlo engine: parameter distributions, trial executors (threads, MPI),
-# the resumable trial log, statistics and sequential tests, shrinking and falsification.
+# the resumable trial log, statistics, sequential tests and requirements, shrinking and
+# falsification.
 # Nothing hand-over specific.
 # Boost.Math is header-only (Debian package libboost-dev); only the .cpp files use it.
 find_package(Boost 1.74 REQUIRED)
@@ -10,6 +11,7 @@ add_library(handover_campaign
   distribution.cpp
   falsification.cpp
   progress_reporter.cpp
+  requirement.cpp
   sequential_test.cpp
   shrink.cpp
   statistics.cpp

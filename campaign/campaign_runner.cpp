@@ -34,6 +34,12 @@ std::string format_number(double value) {
   return text.str();
 }
 
+std::string format_fixed(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", value);
+  return text;
+}
+
 std::string format_percent(double fraction) { return format_number(100.0 * fraction) + "%"; }
 
 void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
@@ -207,6 +213,41 @@ std::vector<PropertyEstimate> estimate_properties(const std::map<uint64_t, Trial
   return result;
 }
 
+// The requirements' verdicts as a table, then how many have each verdict and what they mean.
+std::string requirements_report(const std::vector<RequirementResult>& requirements,
+                                double confidence) {
+  std::ostringstream report;
+  size_t name_width = 11;
+  for (const RequirementResult& result : requirements)
+    name_width = std::max(name_width, result.name().size());
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s  %8s  %-16s  %s\n", static_cast<int>(name_width),
+                "requirement", "estimate", "interval", "verdict");
+  report << line;
+  std::map<RequirementVerdict, int> counts;
+  for (const RequirementResult& result : requirements) {
+    ++counts[result.verdict];
+    std::string verdict = to_string(result.verdict);
+    if (result.verdict == RequirementVerdict::undecided) {
+      verdict += result.trials == 0        ? " (no trial reported it)"
+                 : result.trials_to_decide ? " (about " + std::to_string(*result.trials_to_decide) +
+                                                 " more trials would decide it at this rate)"
+                                           : " (more trials at this rate cannot decide it)";
+    }
+    const std::string estimate = result.trials == 0 ? "-" : format_fixed(result.estimate);
+    std::snprintf(line, sizeof line, "%-*s  %8s  [%.4f, %.4f]  %s\n", static_cast<int>(name_width),
+                  result.name().c_str(), estimate.c_str(), result.interval.lower,
+                  result.interval.upper, verdict.c_str());
+    report << line;
+  }
+  report << "Requirements: " << counts[RequirementVerdict::met] << " met, "
+         << counts[RequirementVerdict::violated] << " violated, "
+         << counts[RequirementVerdict::undecided] << " undecided (met: the "
+         << format_percent(confidence) << " interval's lower bound is at least the threshold; "
+         << "violated: its upper bound is below it)\n";
+  return report.str();
+}
+
 nlohmann::json timing_to_json(const CampaignTiming& timing) {
   return {{"resumed_trials", timing.resumed_trials},
           {"trials_run", timing.trials_run},
@@ -228,6 +269,12 @@ CampaignPlan plan_campaign(const CampaignOptions& options) {
   if (options.threads < 0) throw std::invalid_argument("threads must be 0 (automatic) or more");
   if (!(options.confidence > 0.0 && options.confidence < 1.0)) {
     throw std::invalid_argument("confidence must lie in (0, 1)");
+  }
+  for (const Requirement& requirement : options.requirements) {
+    if (requirement.property.empty() ||
+        !(requirement.at_least >= 0.0 && requirement.at_least <= 1.0)) {
+      throw std::invalid_argument("a requirement needs a property and at_least in [0, 1]");
+    }
   }
   if (options.sequential) {
     const SequentialCampaignOptions& sequential = *options.sequential;
@@ -321,6 +368,15 @@ CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& exec
   state.finish();
 
   summary.properties = estimate_properties(state.records(), summary.trials, options.confidence);
+  for (const Requirement& requirement : options.requirements) {
+    const auto estimate =
+        std::find_if(summary.properties.begin(), summary.properties.end(),
+                     [&](const PropertyEstimate& e) { return e.property == requirement.property; });
+    const bool reported = estimate != summary.properties.end();
+    summary.requirements.push_back(
+        judge_requirement(requirement, reported ? estimate->successes : 0,
+                          reported ? estimate->trials : 0, summary.trials, options.confidence));
+  }
   for (const auto& [index, record] : state.records()) {
     if (index >= summary.trials || !is_error(record.outcome)) continue;
     const nlohmann::json& details = record.outcome.details;
@@ -362,6 +418,11 @@ nlohmann::json CampaignSummary::to_json() const {
     value["errored_trials"] = errors.size();
     value["errors"] = list;
   }
+  if (!requirements.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const RequirementResult& result : requirements) list.push_back(result.to_json());
+    value["requirements"] = list;
+  }
   if (sequential) {
     value["sequential"] = {{"property", sequential->property},
                            {"threshold", sequential->test.threshold},
@@ -399,6 +460,9 @@ std::string CampaignSummary::BriefReport() const {
     report << "Sequential test on '" << sequential->property
            << "': " << to_string(sequential->decision) << " after " << sequential->trials
            << " trials\n";
+  }
+  if (!requirements.empty()) {
+    report << requirements_report(requirements, confidence);
   }
   if (!errors.empty()) {
     report << errors.size() << " trial" << (errors.size() == 1 ? "" : "s")

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/requirement.hpp"
 #include "campaign/sequential_test.hpp"
 #include "campaign/statistics.hpp"
 #include "campaign/trial_executor.hpp"
@@ -47,6 +48,10 @@ struct CampaignOptions {
 
   // Set: run under a sequential test instead, trials dispatched in index order.
   std::optional<SequentialCampaignOptions> sequential;
+
+  // Judged on the final estimates (requirement.hpp); summary.json has "requirements" only when
+  // there are some.
+  std::vector<Requirement> requirements;
 
   bool show_progress = true;
   // nullptr: standard error, with a single updating line if it is a terminal.
@@ -109,11 +114,13 @@ struct CampaignSummary {
   std::vector<PropertyEstimate> properties;  // sorted by property name
   std::optional<SequentialOutcome> sequential;
   std::vector<TrialError> errors;  // trials (of those the estimates use) that threw, by index
+  std::vector<RequirementResult> requirements;  // in the options' order
   CampaignTiming timing;
 
   // The content of summary.json: everything but the timing.
   nlohmann::json to_json() const;
-  // A table: property, successes/trials, estimate, interval; then the test and timing.
+  // A table: property, successes/trials, estimate, interval; then the test, the requirements'
+  // verdicts, the errors and the timing.
   std::string BriefReport() const;
 };
 

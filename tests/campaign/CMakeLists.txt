@@ -1,5 +1,5 @@
 handover_test(test_campaign_statistics
-  SOURCES test_sequential_test.cpp test_statistics.cpp
+  SOURCES test_requirement.cpp test_sequential_test.cpp test_statistics.cpp
   LIBRARIES handover::campaign)
 handover_test(test_campaign
   SOURCES test_campaign_runner.cpp test_distribution.cpp test_progress_reporter.cpp

@@ -300,5 +300,46 @@ TEST(CampaignRunner, ReportsPlanProgressAndATable) {
   EXPECT_NE(report.find(row), std::string::npos);
 }
 
+// grasp_held holds in about 80 % of trials: over 200 trials its interval lies well above 0.5 and
+// well below 0.95; "never_reported" is a verdict no trial gives.
+TEST(CampaignRunner, JudgesRequirementsOnTheFinalEstimates) {
+  testing::TempDir directory;
+  CampaignOptions options = fixed_options(directory.file("judged"), 200, 2);
+  options.requirements = {
+      {"grasp_held", 0.5}, {"grasp_held", 0.95}, {"never_reported", 0.9}, {"no_drop", 0.97}};
+  const CampaignSummary summary = run_campaign(options, synthetic_trial);
+  ASSERT_EQ(summary.requirements.size(), 4u);
+  const PropertyEstimate& held = summary.properties[0];
+  ASSERT_EQ(held.property, "grasp_held");
+  EXPECT_EQ(summary.requirements[0].verdict, RequirementVerdict::met);
+  EXPECT_EQ(summary.requirements[0].interval.lower, held.interval.lower);
+  EXPECT_EQ(summary.requirements[1].verdict, RequirementVerdict::violated);
+  EXPECT_EQ(summary.requirements[2].verdict, RequirementVerdict::undecided);
+  EXPECT_EQ(summary.requirements[2].trials, 0u);
+  const nlohmann::json written =
+      nlohmann::json::parse(read_text_file(directory.file("judged/summary.json")));
+  ASSERT_EQ(written["requirements"].size(), 4u);
+  EXPECT_EQ(written["requirements"][0]["verdict"], "met");
+  EXPECT_EQ(written["requirements"][1]["property"], "grasp_held");
+  EXPECT_EQ(written["requirements"][1]["at_least"], 0.95);
+  EXPECT_EQ(written["requirements"][1]["verdict"], "violated");
+  EXPECT_EQ(written["requirements"][2]["trials_to_decide"], nullptr);
+  const std::string report = summary.BriefReport();
+  EXPECT_NE(report.find("grasp_held >= 0.95"), std::string::npos) << report;
+  EXPECT_NE(report.find("undecided (no trial reported it)"), std::string::npos) << report;
+  EXPECT_NE(report.find("Requirements: 1 met, 1 violated, 2 undecided"), std::string::npos)
+      << report;
+  // The same trials without requirements: the summary is what it was before requirements
+  // existed, with no "requirements" key, and equal apart from that key.
+  const CampaignSummary plain =
+      run_campaign(fixed_options(directory.file("plain"), 200, 2), synthetic_trial);
+  nlohmann::json without = written;
+  without.erase("requirements");
+  EXPECT_EQ(nlohmann::json::parse(read_text_file(directory.file("plain/summary.json"))), without);
+  EXPECT_EQ(plain.BriefReport().find("Requirements"), std::string::npos);
+  options.requirements = {{"grasp_held", 1.5}};
+  EXPECT_THROW(plan_campaign(options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace handover

@@ -1,0 +1,59 @@
+#pragma once
+// Statistical requirements on a campaign's properties, "P(property holds) ≥ at_least", each
+// judged from the property's Clopper-Pearson interval at the campaign's confidence.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campaign/statistics.hpp"
+
+namespace handover {
+
+struct Requirement {
+  std::string property;
+  double at_least = 0.0;  // a probability, in [0, 1]
+};
+
+enum class RequirementVerdict {
+  met,        // the interval's lower bound is at least the threshold
+  violated,   // its upper bound is below the threshold
+  undecided,  // the interval holds the threshold, or no trial reported the property
+};
+
+// "met", "violated" or "undecided", as written to summaries.
+const char* to_string(RequirementVerdict verdict);
+
+struct RequirementResult {
+  Requirement requirement;
+  uint64_t successes = 0;
+  uint64_t trials = 0;    // trials that reported the property (0: none did)
+  double estimate = 0.0;  // NaN when no trial reported the property
+  ProbabilityInterval interval;
+  RequirementVerdict verdict = RequirementVerdict::undecided;
+  // 0 once decided. Undecided: the further campaign trials that would likely decide it were the
+  // rate to stay at the estimate (clopper_pearson_trials_to_decide) and the same share of trials
+  // to report the property (a quarter, say, for one scenario of four); none when more trials at
+  // this rate cannot decide it (the estimate equals the threshold) or no trial reported it.
+  std::optional<uint64_t> trials_to_decide;
+
+  // "task.safe >= 0.99".
+  std::string name() const;
+  // One line: the verdict and why, e.g. "undecided: the 95% interval [0.9227, 0.9826] holds
+  // 0.95; about 1151 more trials would decide it at this rate".
+  std::string explanation(double confidence) const;
+  // property, at_least, estimate, interval, verdict, trials_to_decide (null: none).
+  nlohmann::json to_json() const;
+};
+
+// Violated if any requirement is, else undecided if any is, else met (also for none).
+RequirementVerdict overall_verdict(const std::vector<RequirementResult>& results);
+
+// `successes` of the `trials` that reported the property, out of the campaign's
+// `campaign_trials`. Throws std::invalid_argument for a threshold outside [0, 1] (or NaN) or
+// successes > trials > campaign_trials.
+RequirementResult judge_requirement(const Requirement& requirement, uint64_t successes,
+                                    uint64_t trials, uint64_t campaign_trials, double confidence);
+
+}  // namespace handover
