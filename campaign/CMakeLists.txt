@@ -1,15 +1,17 @@
 # The generic Monte-Carlo engine: parameter distributions, trial executors (threads, MPI),
 # the resumable trial log, statistics, sequential tests and requirements, shrinking and
-# falsification.
+# falsification, JUnit reports.
 # Nothing hand-over specific.
 # Boost.Math is header-only (Debian package libboost-dev); only the .cpp files use it.
 find_package(Boost 1.74 REQUIRED)
 
 add_library(handover_campaign
+  campaign_junit.cpp
   campaign_runner.cpp
   distributed_campaign.cpp
   distribution.cpp
   falsification.cpp
+  junit_xml.cpp
   progress_reporter.cpp
   requirement.cpp
   sequential_test.cpp
