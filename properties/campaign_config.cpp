@@ -153,6 +153,18 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
   const int modes = (c.trials > 0) + (c.target_half_width > 0) + c.sequential.has_value();
   if (modes != 1)
     throw root.error("trials", "give exactly one of trials, target_half_width or sequential");
+  if (root.has("requirements")) {
+    // Property names are checked against what the suites and the task report when the
+    // campaign is built (handover_campaign.cpp), with the file's line.
+    const ConfigMap requirements = root.map("requirements");
+    for (const std::string& property : requirements.keys()) {
+      const ConfigMap requirement = requirements.map(property);
+      c.requirements.push_back({property, requirement.number("at_least", kProbability)});
+      requirement.reject_unknown_keys();
+    }
+    if (c.requirements.empty())
+      throw root.error("requirements", "expected at least one requirement (or leave the key out)");
+  }
   c.shrink = root.boolean_or("shrink", c.shrink);
   root.reject_unknown_keys();
   return c;

@@ -19,6 +19,8 @@
 //   # sequential: {property: task.safe, threshold: 0.9, indifference: 0.05, alpha: 0.05,
 //   #              beta: 0.05, max_trials: 100000, batch_size: 64}  (trials run between looks)
 //   confidence: 0.95
+//   requirements:                     # optional: judged at `confidence` (campaign/requirement.hpp)
+//     task.safe: {at_least: 0.9}      # a property the campaign reports, and P(it holds) ≥ 0.9
 #include <map>
 #include <string>
 #include <vector>
@@ -48,6 +50,7 @@ struct CampaignConfig {
   double target_half_width = 0.0;
   double confidence = 0.95;
   std::optional<SequentialCampaignOptions> sequential;
+  std::vector<Requirement> requirements;  // in file order
   bool shrink = true;  // shrink the worst failing trial's parameters toward nominal
   std::string text;    // the file's bytes, for the fingerprint
 

@@ -35,6 +35,20 @@ std::string reproduce_command(const CampaignConfig& config, uint64_t trial,
   return command.str();
 }
 
+std::string describe(const Counterexample& c) {
+  std::ostringstream text;
+  text << "Worst counterexample: trial " << c.trial << " (" << c.scenario << ") fails "
+       << c.property;
+  if (c.robustness) text << " with robustness " << *c.robustness;
+  if (c.evaluations > 0)
+    text << "; shrunk in " << c.evaluations << " runs to:";
+  else
+    text << "; its parameters:";
+  for (const auto& [name, value] : c.minimal) text << ' ' << name << '=' << value;
+  text << "\nReproduce: " << c.reproduce;
+  return text.str();
+}
+
 nlohmann::json Counterexample::to_json() const {
   return {
       {"trial", trial},
@@ -49,14 +63,14 @@ nlohmann::json Counterexample::to_json() const {
 
 std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
                                                    const std::vector<TrialRecord>& records,
-                                                   bool shrink) {
+                                                   bool shrink, const std::string& only) {
   std::optional<Counterexample> worst;
   // Lowest robustness first; among equals (every boolean failure is −∞), the trial nearest the
   // nominal case; then the lowest index.
   std::pair<double, double> worst_key{std::numeric_limits<double>::infinity(), 0.0};
   for (const TrialRecord& record : records)
     for (const auto& [property, holds] : record.outcome.verdicts) {
-      if (holds || is_indicator(property)) continue;
+      if (holds || is_indicator(property) || (!only.empty() && property != only)) continue;
       const nlohmann::json& robustness = record.outcome.details["robustness"];
       // A failure without a finite margin (a boolean one) ranks as the worst of all.
       const double value = robustness.contains(property) ? robustness[property].get<double>()

@@ -30,10 +30,14 @@ std::string reproduce_command(const CampaignConfig& config, uint64_t trial,
 
 // The failing trial whose failing property has the lowest robustness; ties (every boolean
 // failure has robustness −∞) go to the trial whose parameters are nearest their nominal values
-// (the sum of |value − nominal| over each range's width), then to the lowest index. None if
-// every trial passed.
+// (the sum of |value − nominal| over each range's width), then to the lowest index. Only
+// failures of `property` count when it is given. None if no trial failed.
 std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
                                                    const std::vector<TrialRecord>& records,
-                                                   bool shrink);
+                                                   bool shrink, const std::string& property = "");
+
+// "Worst counterexample: trial 60 (transfer) fails <property>[ with robustness r]; shrunk in
+// 55 runs to: name=value ..." (or "not shrunk: ..."), then "Reproduce: <command>".
+std::string describe(const Counterexample& counterexample);
 
 }  // namespace handover

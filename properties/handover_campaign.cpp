@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/config.hpp"
+#include "core/edit_distance.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "pha/scoring.hpp"
@@ -51,11 +53,19 @@ void canonical_yaml(const YAML::Node& node, std::string& out) {
   }
 }
 
-std::string canonical_yaml(const std::string& text) {
+// What a campaign file says its trials are: its canonical content without `requirements`, which
+// judge the trials but do not change them (so new thresholds reuse the trials already run).
+std::string trial_content(const std::string& text) {
+  YAML::Node root = YAML::Load(text);
+  root.remove("requirements");
   std::string out;
-  canonical_yaml(YAML::Load(text), out);
+  canonical_yaml(root, out);
   return out;
 }
+
+// Every way a task ends, one indicator each.
+constexpr TaskOutcome kTaskOutcomes[] = {TaskOutcome::delivered, TaskOutcome::aborted_safely,
+                                         TaskOutcome::dropped, TaskOutcome::unsafe};
 
 double value_or(const TrialParameters& parameters, const std::string& name, double fallback) {
   auto found = parameters.find(name);
@@ -110,6 +120,36 @@ HandoverCampaign::HandoverCampaign(CampaignConfig config)
   } catch (const std::invalid_argument& error) {
     throw blame_campaign("estimator", error);
   }
+  const std::vector<std::string> known = property_names();
+  for (const Requirement& requirement : config_.requirements) {
+    if (std::find(known.begin(), known.end(), requirement.property) != known.end()) continue;
+    const std::string suggestion = nearest(requirement.property, known);
+    std::string list;
+    for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+    throw ConfigMap::load_text(config_.text, config_.file)
+        .map("requirements")
+        .error(requirement.property,
+               "unknown property '" + requirement.property + "'; " +
+                   (suggestion.empty() ? "the campaign reports " + list
+                                       : "did you mean '" + suggestion + "'?"));
+  }
+}
+
+std::vector<std::string> HandoverCampaign::property_names() const {
+  std::vector<std::string> names = {"task.safe"};
+  for (TaskOutcome o : kTaskOutcomes) names.push_back("outcome." + std::string(to_string(o)));
+  const auto runs = [&](const std::string& scenario) {
+    return std::find(config_.scenarios.begin(), config_.scenarios.end(), scenario) !=
+           config_.scenarios.end();
+  };
+  if (runs("transfer")) names.push_back("task.delivers_a_good_transfer");
+  if (runs("stuck")) names.push_back("task.aborts_a_stuck_transfer");
+  if (config_.plant == "bullet") names.push_back("physics.transferred");  // failures by physics
+  for (const PropertySuite& suite : suites_)
+    for (const Property& property : suite.properties)
+      names.push_back(suite.name + "." + property.name);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 TrialParameters HandoverCampaign::draw_parameters(uint64_t trial) const {
@@ -154,8 +194,7 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   const TaskOutcome task_outcome = *result.run.outcome;
   outcome.verdicts["task.safe"] = task_outcome != TaskOutcome::unsafe;
   // One indicator per outcome, so the summary gives the rate of each with its interval.
-  for (TaskOutcome o : {TaskOutcome::delivered, TaskOutcome::aborted_safely, TaskOutcome::dropped,
-                        TaskOutcome::unsafe})
+  for (TaskOutcome o : kTaskOutcomes)
     outcome.verdicts["outcome." + std::string(to_string(o))] = task_outcome == o;
   if (result.scenario == "transfer")
     outcome.verdicts["task.delivers_a_good_transfer"] = task_outcome == TaskOutcome::delivered;
@@ -215,12 +254,13 @@ CampaignOptions HandoverCampaign::runner_options(const std::string& output_direc
   // The campaign's parsed content and seed: changing what it says makes it another campaign;
   // a comment or a re-indented line does not.
   options.fingerprint = config_.name + "/" + std::to_string(config_.seed) + "/" +
-                        std::to_string(std::hash<std::string>{}(canonical_yaml(config_.text)));
+                        std::to_string(std::hash<std::string>{}(trial_content(config_.text)));
   options.threads = threads;
   options.confidence = config_.confidence;
   options.trials = config_.trials;
   options.target_half_width = config_.target_half_width;
   options.sequential = config_.sequential;
+  options.requirements = config_.requirements;
   return options;
 }
 

@@ -4,6 +4,7 @@
 // the task outcome. Constant after construction, so trials run concurrently.
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/task.hpp"
 #include "plants/plant_factory.hpp"
@@ -27,6 +28,9 @@ class HandoverCampaign {
   explicit HandoverCampaign(CampaignConfig config);
 
   const CampaignConfig& config() const { return config_; }
+  // The names of the verdicts this campaign's trials may report (some only in some scenarios):
+  // the suites' properties, the task's requirements and outcome indicators, physics.*.
+  std::vector<std::string> property_names() const;
   TrialParameters draw_parameters(uint64_t trial) const;
   // Trial `trial` with the given parameters (drawn, or changed while shrinking).
   HandoverTrial run(uint64_t trial, const TrialParameters& parameters) const;

@@ -30,7 +30,8 @@ for name in "${campaigns[@]}"; do
   command="handover campaign $file -o out/$name"
   "$handover" campaign "$file" -o "$scratch/$name" > "$scratch/$name.txt" 2>"$scratch/$name.err" || {
     status=$?
-    [ "$status" -eq 2 ] || { cat "$scratch/$name.err" >&2; exit "$status"; }  # 2: a property failed
+    # 2, 3: a requirement violated or undecided; the output is the result all the same.
+    [ "$status" -eq 2 ] || [ "$status" -eq 3 ] || { cat "$scratch/$name.err" >&2; exit "$status"; }
   }
   {
     echo

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "campaign/campaign_junit.hpp"
 #include "campaign/distributed_campaign.hpp"
 #include "campaign/statistics.hpp"
 #include "campaign/trial_log.hpp"
@@ -30,6 +31,7 @@ struct CampaignCommandOptions {
   std::optional<uint64_t> trial;
   std::vector<std::string> overrides;
   std::string trace;
+  std::string junit;    // a JUnit XML report to write
   std::string falsify;  // a property to search for failures of
   FalsificationOptions falsification;
 };
@@ -60,6 +62,24 @@ TrialParameters with_overrides(TrialParameters parameters,
     }
   }
   return parameters;
+}
+
+void write_junit(const std::string& path, const JUnitTestSuite& suite) {
+  AtomicFile file(path);
+  file.stream() << junit_xml(suite);
+  file.commit();
+}
+
+// After the report: exit 2 when a requirement is violated, else 3 when one is undecided.
+void exit_on_requirements(const std::vector<RequirementResult>& requirements) {
+  switch (overall_verdict(requirements)) {
+    case RequirementVerdict::met:
+      return;
+    case RequirementVerdict::violated:
+      throw CLI::RuntimeError(2);
+    case RequirementVerdict::undecided:
+      throw CLI::RuntimeError(3);
+  }
 }
 
 void run_one_trial(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
@@ -110,6 +130,9 @@ void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses
   file.commit();
   std::cout << fig14.table() << "Wall time " << fig14.wall_time_s << " s for " << campaign.trials()
             << " trials; written to " << o.output << "/fig14.json.\n";
+  if (!o.junit.empty())
+    write_junit(o.junit, campaign_junit(config.name, *summary,
+                                        [](const std::string&) { return std::string(); }));
 }
 
 // Which of the model's command outcomes the trials the estimates use realised, printed and
@@ -165,30 +188,33 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
   std::cout << map_error_by_scenario(records, summary->trials, campaign.config().confidence);
   report_coverage(campaign, records, summary->trials, o.output);
   const auto counterexample = worst_counterexample(campaign, records, campaign.config().shrink);
-  // Trials that threw were recorded and listed (BriefReport); the campaign still fails.
-  auto fail_on_errors = [&] {
-    if (!summary->errors.empty())
-      throw std::runtime_error(std::to_string(summary->errors.size()) + " of " +
-                               std::to_string(summary->trials) +
-                               " trials threw (listed above and in " + o.output + "/summary.json)");
-  };
-  if (!counterexample) {
+  if (counterexample) {
+    AtomicFile file(o.output + "/counterexample.json");
+    file.stream() << counterexample->to_json().dump(2) << '\n';
+    file.commit();
+    std::cout << describe(*counterexample) << "\nFailing traces in " << failures << "/, details in "
+              << o.output << "/counterexample.json.\n";
+  } else {
     std::cout << (summary->errors.empty() ? "No trial failed.\n" : "No finished trial failed.\n");
-    fail_on_errors();
-    return;
   }
-  AtomicFile file(o.output + "/counterexample.json");
-  file.stream() << counterexample->to_json().dump(2) << '\n';
-  file.commit();
-  std::cout << "Worst counterexample: trial " << counterexample->trial << " ("
-            << counterexample->scenario << ") fails " << counterexample->property;
-  if (counterexample->robustness) std::cout << " with robustness " << *counterexample->robustness;
-  std::cout << "; shrunk in " << counterexample->evaluations << " runs to:";
-  for (const auto& [name, value] : counterexample->minimal)
-    std::cout << ' ' << name << '=' << value;
-  std::cout << "\nReproduce: " << counterexample->reproduce << "\nFailing traces in " << failures
-            << "/, details in " << o.output << "/counterexample.json.\n";
-  fail_on_errors();
+  if (!o.junit.empty()) {
+    // Each failing case names its property's worst trial, as run (the shrunk one for the
+    // property of the campaign's worst counterexample).
+    write_junit(o.junit,
+                campaign_junit(campaign.config().name, *summary, [&](const std::string& property) {
+                  if (counterexample && counterexample->property == property)
+                    return describe(*counterexample);
+                  const auto worst = worst_counterexample(campaign, records, false, property);
+                  return worst ? describe(*worst) : std::string();
+                }));
+  }
+  // Trials that threw were recorded and listed (BriefReport); the campaign fails with exit 1,
+  // whatever the requirements' verdicts.
+  if (!summary->errors.empty())
+    throw std::runtime_error(std::to_string(summary->errors.size()) + " of " +
+                             std::to_string(summary->trials) +
+                             " trials threw (listed above and in " + o.output + "/summary.json)");
+  exit_on_requirements(summary->requirements);
 }
 
 }  // namespace
@@ -213,6 +239,9 @@ void add_campaign_command(CLI::App& app) {
   command->add_option("--set", options->overrides,
                       "With --trial: change a drawn parameter (name=value)");
   command->add_option("--trace", options->trace, "With --trial: write the trial's trace here");
+  command->add_option("--junit", options->junit,
+                      "Also write a JUnit XML report here: a test case per requirement (per "
+                      "property when the campaign has none)");
   command->add_option("--falsify", options->falsify,
                       "Search the parameters' ranges for the lowest robustness of this property "
                       "(suite.property) on trial --trial (default 0); writes falsification.json");
@@ -228,6 +257,11 @@ void add_campaign_command(CLI::App& app) {
       ->capture_default_str();
   command->callback([options] {
     const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
+    if (!options->junit.empty()) {
+      if (options->trial || !options->falsify.empty())
+        throw std::invalid_argument("--junit reports a whole campaign, not --trial or --falsify");
+      check_writable(options->junit);  // before the campaign, not after it
+    }
     const ConfigMap root = ConfigMap::load_file(options->file);
     if (is_fig14_config(root)) return run_fig14_campaign(*options, processes);
     if (processes.size() > 1 && (options->trial || !options->falsify.empty()))

@@ -25,4 +25,14 @@ parameters:
 suites: [../suites/estimator.yaml, ../suites/controller.yaml, ../suites/task.yaml]
 trials: 200
 confidence: 0.95
+# P(property holds) >= at_least, judged from its interval at `confidence`: met, violated or
+# undecided; the campaign exits 2 when one is violated, else 3 when one is undecided
+# (docs/campaigns.md). Thresholds the system meets on these faults, except the good transfer's,
+# which 50 transfer trials cannot decide.
+requirements:
+  task.safe: {at_least: 0.9}
+  task.never_delivers_a_shared_object: {at_least: 0.98}
+  task.aborts_a_stuck_transfer: {at_least: 0.9}
+  task.delivers_a_good_transfer: {at_least: 0.8}
+  estimator.map_settles_to_both: {at_least: 0.75}
 shrink: true

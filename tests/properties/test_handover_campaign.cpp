@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/handover_campaign.hpp"
@@ -125,6 +127,92 @@ TEST(HandoverCampaign, RejectsBadCampaignFiles) {
         << e.what();
   }
   EXPECT_THROW(HandoverCampaign(config_from(dir, campaign_text() + "plant: bullet\n")), InputError);
+}
+
+// campaign_text's 13 lines, then `requirements:` on line 14 and its first entry on line 15.
+std::string with_requirements(const std::string& entries) {
+  return campaign_text("requirements:\n" + entries);
+}
+
+TEST(HandoverCampaign, ReadsRequirementsInFileOrder) {
+  testing::TempDir dir;
+  const CampaignConfig config = config_from(
+      dir, with_requirements("  z.z_near_setpoint: {at_least: 0.5}\n  task.safe: {at_least: 1}\n"));
+  ASSERT_EQ(config.requirements.size(), 2u);
+  EXPECT_EQ(config.requirements[0].property, "z.z_near_setpoint");
+  EXPECT_EQ(config.requirements[0].at_least, 0.5);
+  EXPECT_EQ(config.requirements[1].property, "task.safe");
+  EXPECT_EQ(config.requirements[1].at_least, 1.0);
+  const HandoverCampaign campaign(config);
+  EXPECT_EQ(campaign.runner_options("out", 1).requirements.size(), 2u);
+}
+
+TEST(HandoverCampaign, RejectsBadRequirementsAtTheirLineAndKey) {
+  testing::TempDir dir;
+  auto error = [&](const std::string& entries) {
+    const std::string message = input_error_message(
+        [&] { HandoverCampaign campaign(config_from(dir, with_requirements(entries))); });
+    return message.substr(message.find("campaign.yaml"));
+  };
+  EXPECT_EQ(error("  task.safe: {at_least: 1.5}\n"),
+            "campaign.yaml:15: field 'requirements.task.safe.at_least': value 1.5 outside the "
+            "allowed range [0, 1]");
+  EXPECT_EQ(error("  task.safe: {at_least: .nan}\n"),
+            "campaign.yaml:15: field 'requirements.task.safe.at_least': expected a finite number");
+  EXPECT_EQ(error("  task.safe: 0.9\n"),
+            "campaign.yaml:15: field 'requirements.task.safe': expected a mapping");
+  EXPECT_EQ(
+      error("  task.safe: {at_least: 0.9}\n  z.z_near_setpoint: {at_least: 0.9, at_most: 1}\n"),
+      "campaign.yaml:16: field 'requirements.z.z_near_setpoint.at_most': unknown key");
+  EXPECT_EQ(error("  task.safe: {atleast: 0.9}\n"),
+            "campaign.yaml:15: field 'requirements.task.safe.at_least': missing required field; "
+            "found the unknown key 'atleast': did you mean 'at_least'?");
+  EXPECT_EQ(error("  task.safe: {at_least: 0.9}\n  task.saef: {at_least: 0.9}\n"),
+            "campaign.yaml:16: field 'requirements.task.saef': unknown property 'task.saef'; did "
+            "you mean 'task.safe'?");
+  // Nothing near: the names the campaign reports. Its only scenario is transfer, so the stuck
+  // scenario's requirement is not among them.
+  EXPECT_EQ(error("  task.aborts_a_stuck_transfer: {at_least: 0.9}\n"),
+            "campaign.yaml:15: field 'requirements.task.aborts_a_stuck_transfer': unknown property "
+            "'task.aborts_a_stuck_transfer'; the campaign reports outcome.aborted-safely, "
+            "outcome.delivered, outcome.dropped, outcome.unsafe, task.delivers_a_good_transfer, "
+            "task.safe, z.z_near_setpoint");
+  EXPECT_EQ(error("  task.safe: {at_least: 0.9}\n  task.safe: {at_least: 0.95}\n"),
+            "campaign.yaml:16: field 'requirements.task.safe': given twice in this mapping; give "
+            "each name once");
+  const std::string empty =
+      input_error_message([&] { config_from(dir, campaign_text("requirements: {}\n")); });
+  EXPECT_NE(empty.find(":14: field 'requirements': expected at least one requirement"),
+            std::string::npos)
+      << empty;
+}
+
+// Every verdict a trial reports is a name a requirement may give.
+TEST(HandoverCampaign, PropertyNamesCoverEveryReportedVerdict) {
+  testing::TempDir dir;
+  std::string text = campaign_text();
+  text.replace(text.find("scenarios: [transfer]"), 21,
+               "scenarios: [transfer, missed, stuck, slipped]");
+  const HandoverCampaign campaign(config_from(dir, text));
+  const std::vector<std::string> names = campaign.property_names();
+  for (uint64_t trial = 0; trial < 4; ++trial)
+    for (const auto& [name, holds] : campaign(trial, "").verdicts)
+      EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  EXPECT_NE(std::find(names.begin(), names.end(), "task.aborts_a_stuck_transfer"), names.end());
+}
+
+// Requirements judge the trials without changing them: new thresholds resume the same trials.
+TEST(HandoverCampaign, RequirementsAreNotPartOfTheFingerprint) {
+  testing::TempDir dir;
+  auto fingerprint = [&](const std::string& text) {
+    return HandoverCampaign(config_from(dir, text)).runner_options("out", 1).fingerprint;
+  };
+  const std::string plain = fingerprint(campaign_text());
+  EXPECT_EQ(fingerprint(with_requirements("  task.safe: {at_least: 0.9}\n")), plain);
+  EXPECT_EQ(fingerprint(with_requirements("  task.safe: {at_least: 0.5}\n")), plain);
+  std::string more_trials = campaign_text();
+  more_trials.replace(more_trials.find("trials: 4"), 9, "trials: 5");
+  EXPECT_NE(fingerprint(more_trials), plain);
 }
 
 std::string with_parameter(const std::string& line) {

@@ -17,6 +17,12 @@ add_test(NAME cli_trust
     ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cli_trust PROPERTIES LABELS unit)
 
+# Issue 21: requirements' verdicts, exit codes and the JUnit report through the real CLI.
+add_test(NAME cli_requirements
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_requirements.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_requirements PROPERTIES LABELS unit)
+
 # simulate -> simulate --plant replay -> estimate -> check through the real CLI.
 add_test(NAME cli_replay_roundtrip
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_roundtrip.sh $<TARGET_FILE:handover>

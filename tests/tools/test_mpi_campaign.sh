@@ -30,12 +30,16 @@ fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
 }
+# run <log> <command...>: it must finish; 2 and 3 are the requirements' verdicts (violated,
+# undecided), which a few trials leave open, not errors.
 run() {
   local log="$1"
   shift
-  if ! "$@" > "$log" 2>&1; then
+  "$@" > "$log" 2>&1
+  local status=$?
+  if [ "$status" -ne 0 ] && [ "$status" -ne 2 ] && [ "$status" -ne 3 ]; then
     cat "$log"
-    fail "$* exited non-zero"
+    fail "$* exited $status"
   fi
 }
 # The trials of a log sorted by index, without their wall times.

@@ -19,7 +19,14 @@ fail() {
 sed -e "s|\.\./|$configs/|g" -e 's/^trials: 200/trials: 4/' -e 's/^shrink: true/shrink: false/' \
   "$configs/campaigns/default.yaml" > small.yaml
 sed 's/^seed: 1/seed: 2/' small.yaml > other.yaml
-"$cli" campaign small.yaml -o out_a > campaign.txt 2>&1 || { cat campaign.txt; fail "small campaign"; }
+# campaign_ran <command...>: the campaign finished; exit 2 or 3 are its requirements' verdicts
+# (violated, undecided: 4 trials decide little), not errors.
+campaign_ran() {
+  "$@"
+  local status=$?
+  [ "$status" -eq 0 ] || [ "$status" -eq 2 ] || [ "$status" -eq 3 ]
+}
+campaign_ran "$cli" campaign small.yaml -o out_a > campaign.txt 2>&1 || { cat campaign.txt; fail "small campaign"; }
 for name in summary.json timing.json campaign.json trials.jsonl; do
   [ -f "out_a/$name" ] || fail "the small campaign wrote no $name"
 done
@@ -88,7 +95,8 @@ grep -q "^# recorded_scenario: stuck$" replay.csv || fail "the replay keeps no r
 # Finding 6: a comment changed the fingerprint, so resume was refused; --trial exited 0 on a
 # failed requirement and printed indicators as failures.
 { echo "# a comment does not make it another campaign"; cat small.yaml; } > commented.yaml
-"$cli" campaign commented.yaml -o out_a > commented.txt 2>&1 || fail "resume refused: $(cat commented.txt)"
+campaign_ran "$cli" campaign commented.yaml -o out_a > commented.txt 2>&1 ||
+  fail "resume refused: $(cat commented.txt)"
 grep -q "(0 run, 4 resumed)" commented.txt || fail "the commented campaign did not resume: $(cat commented.txt)"
 for trial in 0 1 2 3; do
   "$cli" campaign small.yaml --trial "$trial" > trial.txt 2>&1
