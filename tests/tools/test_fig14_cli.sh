@@ -5,15 +5,7 @@
 # Usage: test_fig14_cli.sh <handover binary> <configs dir>
 set -uo pipefail
 cli="$1" configs="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
 run() {
   local log="$1"
   shift

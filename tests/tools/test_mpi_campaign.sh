@@ -6,9 +6,7 @@
 # Usage: test_mpi_campaign.sh <handover binary> <configs dir> <mpiexec>
 set -uo pipefail
 cli="$1" configs="$2" mpiexec="$3"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
 
 # CI runs as root in a container with 2 cores: allow root and more ranks than cores, and do
 # not ask for cross-memory attach between the ranks, which containers often forbid.
@@ -25,11 +23,6 @@ base | sed 's/^trials: 200/trials: 8/' > fixed.yaml
 sprt='property: task.decides_within_the_timeout, threshold: 0.75, indifference: 0.15'
 base | sed "s/^trials: 200/sequential: {$sprt, max_trials: 40, batch_size: 3}/" > sequential.yaml
 
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
 # run <log> <command...>: it must finish; 2 and 3 are the requirements' verdicts (violated,
 # undecided), which a few trials leave open, not errors.
 run() {

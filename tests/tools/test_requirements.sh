@@ -6,15 +6,7 @@
 # Usage: test_requirements.sh <handover binary> <configs dir>
 set -uo pipefail
 cli="$1" configs="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
 
 # The default campaign cut to 40 trials, without shrinking and without its requirements; then
 # the same with the requirements given (a block that ends the file).
