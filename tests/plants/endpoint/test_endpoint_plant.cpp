@@ -236,3 +236,45 @@ TEST_F(ShippedTask, SteadyStateErrorsAreAFewMillimetresToCentimetres) {
 
 }  // namespace
 }  // namespace handover
+
+namespace handover {
+namespace {
+
+// The recorded true state is the simulated one, not the measurement (issue 26 #2): with the
+// shipped encoder noise and offsets on, measurement minus truth has, per axis, the configured
+// noise's spread (601 samples: the sample standard deviation within 20 % of sigma is about seven
+// standard errors) about a constant offset; a plant that recorded its measurement as the truth
+// would show no spread, one that recorded the set point a spread of centimetres.
+TEST(EndpointPlantTruth, MeasurementMinusTruthIsTheEncoderNoiseAboutAConstantOffset) {
+  const EndpointPlantConfig config = EndpointPlantConfig::load(kConfigDir + "/plant_endpoint.yaml");
+  const EndpointPlant plant(config);
+  const Task task = TaskConfig::load(kConfigDir + "/task.yaml").task("transfer");
+  const Trace trace = simulate(plant, task, {2.05, 11, 4}, 0.1);
+  const double n = static_cast<double>(trace.samples.size());
+  ASSERT_GT(n, 500.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string name(1, "xyz"[axis]);
+    const int position = trace.extra_column("true_" + name),
+              velocity = trace.extra_column("true_v" + name);
+    ASSERT_GE(position, 0);
+    ASSERT_GE(velocity, 0);
+    double sum_p = 0, sum_pp = 0, sum_v = 0, sum_vv = 0;
+    for (size_t k = 0; k < trace.samples.size(); ++k) {
+      const double dp = trace.samples[k].position_m[axis] - trace.extra(k, position);
+      const double dv = trace.samples[k].velocity_m_per_s[axis] - trace.extra(k, velocity);
+      sum_p += dp, sum_pp += dp * dp, sum_v += dv, sum_vv += dv * dv;
+    }
+    const double mean_p = sum_p / n, mean_v = sum_v / n;
+    const double sd_p = std::sqrt((sum_pp - n * mean_p * mean_p) / (n - 1));
+    const double sd_v = std::sqrt((sum_vv - n * mean_v * mean_v) / (n - 1));
+    SCOPED_TRACE(name);
+    EXPECT_NEAR(sd_p, config.noise.position_sigma_m, 0.2 * config.noise.position_sigma_m);
+    EXPECT_NEAR(sd_v, config.noise.velocity_sigma_m_per_s,
+                0.2 * config.noise.velocity_sigma_m_per_s);
+    // Velocities have no offset: their mean error is the noise's, within 5 standard errors.
+    EXPECT_LT(std::abs(mean_v), 5.0 * config.noise.velocity_sigma_m_per_s / std::sqrt(n));
+  }
+}
+
+}  // namespace
+}  // namespace handover
