@@ -93,20 +93,19 @@ TransferOutcome transfer_outcome(const Trace& trace, double gravity_m_per_s2,
   const GraspMode mode = trace.samples[last].mode.value_or(GraspMode::empty);
   if (mode == GraspMode::WAM2) return {true, "", ""};
   if (!ever_both) return never_grasped(trace, column, normal_force_threshold_N, half_weight);
-  if (mode == GraspMode::both)
+  // WAM1 still holds it: with WAM2's hand, or alone once the pull-away drew it out of WAM2's.
+  if (mode == GraspMode::both || column("wam1_normal_force_N", last) > normal_force_threshold_N) {
+    const bool actuator = column("wam1_stuck_closed", last) > 0.5;
+    const std::string why = actuator ? "WAM1's finger actuator did not open on WAM1-OPEN"
+                                     : format("WAM1's pads still press on the object (%.0f N)",
+                                              column("wam1_normal_force_N", last));
+    if (mode != GraspMode::both)
+      return {false, "stuck",
+              "WAM1 kept the object: " + why + "; the pull-away drew it out of WAM2's hand"};
     return {false, "stuck",
-            column("wam1_stuck_closed", last) > 0.5
-                ? "WAM1's finger actuator did not open on WAM1-OPEN"
-                : format("WAM1's pads still press on the object (%.0f N) with WAM2's (%.0f N)",
-                         column("wam1_normal_force_N", last), column("wam2_normal_force_N", last))};
-  if (column("wam1_normal_force_N", last) > normal_force_threshold_N)
-    return {false, "stuck",
-            format("WAM1 kept the object (%s) and the pull-away drew it out of WAM2's hand",
-                   column("wam1_stuck_closed", last) > 0.5
-                       ? "its finger actuator did not open on WAM1-OPEN"
-                       : format("its pads still press on it with %.0f N",
-                                column("wam1_normal_force_N", last))
-                             .c_str())};
+            actuator ? why
+                     : why + format(" with WAM2's (%.0f N)", column("wam2_normal_force_N", last))};
+  }
   const double hold = column("wam2_friction", last) * column("wam2_grip_force_N", last);
   return {false, "slipped",
           format(hold < half_weight ? "WAM2's grip cannot carry the object alone: mu F = %.1f N "
