@@ -11,6 +11,7 @@ add_library(handover_campaign
   distributed_campaign.cpp
   distribution.cpp
   falsification.cpp
+  index_order.cpp
   junit_xml.cpp
   progress_reporter.cpp
   requirement.cpp

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "campaign/index_order.hpp"
 #include "campaign/progress_reporter.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -48,11 +49,11 @@ void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
   file.commit();
 }
 
-// Matches the directory to this campaign (writing campaign.json for a new one), removes any
-// summary of an earlier run so none is mistaken for this run's, and returns the trials an
-// earlier run of the same campaign finished. A refusal leaves the directory as it was: nothing
-// is removed or written before the directory is known to hold this campaign (or none).
-std::vector<TrialRecord> prepare_output_directory(const CampaignOptions& options) {
+// Matches the directory to this campaign (writing campaign.json for a new one) and removes any
+// summary of an earlier run so none is mistaken for this run's. A refusal leaves the directory
+// as it was: nothing is removed or written before the directory is known to hold this campaign
+// (or none).
+void prepare_output_directory(const CampaignOptions& options) {
   const fs::path directory(options.output_directory);
   if (std::error_code ignored; fs::exists(directory, ignored) && !fs::is_directory(directory)) {
     throw InputError(directory.string(), 0, "",
@@ -86,23 +87,103 @@ std::vector<TrialRecord> prepare_output_directory(const CampaignOptions& options
   }
   fs::remove(directory / "summary.json");
   fs::remove(directory / "timing.json");
-  return fs::exists(trials_path) ? recover_trial_log(trials_path.string())
-                                 : std::vector<TrialRecord>{};
 }
 
-// Everything trials share while they run; every member is guarded by `mutex`.
+// What the estimates take from the trials, in index order: verdict counts, the errors, the
+// sequential test and the caller's use_trial. Under a sequential test only the trials up to its
+// decision count; otherwise those below the plan.
+class UsedTrials {
+ public:
+  UsedTrials(const CampaignOptions& options, uint64_t planned)
+      : options_(options), planned_(planned) {
+    if (options.sequential) test_.emplace(options.sequential->test);
+  }
+
+  void take(const TrialRecord& record) {
+    if (record.index >= planned_ || !deciding()) return;
+    if (test_) {
+      const std::string& property = options_.sequential->property;
+      const auto verdict = record.outcome.verdicts.find(property);
+      if (verdict == record.outcome.verdicts.end()) {
+        throw std::runtime_error("trial " + std::to_string(record.index) +
+                                 " reports no verdict for the sequential test's property '" +
+                                 property + "'");
+      }
+      test_->add(verdict->second);
+    }
+    ++trials_;
+    for (const auto& [property, held] : record.outcome.verdicts) {
+      Count& count = counts_[property];
+      ++count.trials;
+      if (held) ++count.successes;
+    }
+    if (is_error(record.outcome)) {
+      const nlohmann::json& details = record.outcome.details;
+      errors_.push_back({record.index,
+                         details["error"].is_string() ? details["error"].get<std::string>()
+                                                      : details["error"].dump(),
+                         details.contains("reproduce") && details["reproduce"].is_string()
+                             ? details["reproduce"].get<std::string>()
+                             : std::string()});
+    }
+    if (options_.use_trial) options_.use_trial(record);
+  }
+
+  // Whether more trials can change the estimates: always in fixed-N mode, until the decision
+  // under a sequential test.
+  bool deciding() const {
+    return !test_ || test_->decision() == SequentialDecision::continue_testing;
+  }
+  uint64_t trials() const { return trials_; }
+  const std::vector<TrialError>& errors() const { return errors_; }
+  const std::optional<SequentialProbabilityRatioTest>& test() const { return test_; }
+
+  std::vector<PropertyEstimate> estimates() const {
+    std::vector<PropertyEstimate> result;
+    for (const auto& [property, count] : counts_) {
+      PropertyEstimate estimate;
+      estimate.property = property;
+      estimate.successes = count.successes;
+      estimate.trials = count.trials;
+      estimate.estimate = static_cast<double>(count.successes) / count.trials;
+      estimate.interval =
+          clopper_pearson_interval(count.successes, count.trials, options_.confidence);
+      result.push_back(estimate);
+    }
+    return result;
+  }
+
+ private:
+  struct Count {
+    uint64_t successes = 0, trials = 0;
+  };
+  const CampaignOptions& options_;
+  uint64_t planned_;
+  uint64_t trials_ = 0;
+  std::map<std::string, Count> counts_;  // sorted by property name, as the summary wants
+  std::vector<TrialError> errors_;       // by index
+  std::optional<SequentialProbabilityRatioTest> test_;
+};
+
+// Everything trials share while they run; every member is guarded by `mutex_`. It holds no
+// record for long: each goes to the log as it arrives and to UsedTrials in index order.
 class CampaignState {
  public:
-  CampaignState(const CampaignOptions& options, const fs::path& trials_path, uint64_t total,
-                std::vector<TrialRecord> resumed)
-      : log_(trials_path.string()) {
-    progress_.total = total;
-    for (TrialRecord& record : resumed) {
-      if (any_requirement_failed(record.outcome)) ++progress_.failures;
-      const uint64_t index = record.index;
-      records_.emplace(index, std::move(record));
+  // Reads the trials an earlier run of the same campaign logged, then appends to that log.
+  CampaignState(const CampaignOptions& options, const fs::path& trials_path, uint64_t planned)
+      : used_(options, planned), order_([this](const TrialRecord& r) { used_.take(r); }) {
+    progress_.total = planned;
+    if (fs::exists(trials_path)) {
+      // Trials beyond this plan (an earlier run planned more) stay in the log but are not used.
+      read_trial_log(trials_path.string(), [&](TrialRecord record) {
+        if (record.index >= planned) return;
+        mark_finished(record.index);
+        ++progress_.done;
+        if (any_requirement_failed(record.outcome)) ++progress_.failures;
+        order_.add(std::move(record));
+      });
     }
-    progress_.done = records_.size();
+    log_.emplace(trials_path.string());
     if (options.show_progress) {
       std::ostream& stream = options.progress_stream ? *options.progress_stream : std::cerr;
       const bool terminal = options.progress_stream == nullptr && ::isatty(2);
@@ -110,9 +191,9 @@ class CampaignState {
     }
   }
 
-  bool finished(uint64_t index) const { return records_.count(index) > 0; }
-  const std::map<uint64_t, TrialRecord>& records() const { return records_; }
+  bool finished(uint64_t index) const { return index < finished_.size() && finished_[index]; }
   uint64_t resumed() const { return progress_.done - progress_.run_now; }
+  const UsedTrials& used() const { return used_; }
 
   void start_clock() { start_ = Clock::now(); }
 
@@ -142,46 +223,38 @@ class CampaignState {
  private:
   void add(TrialRecord record) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    log_.append(record);
+    log_->append(record);
+    mark_finished(record.index);
     ++progress_.done;
     ++progress_.run_now;
     if (any_requirement_failed(record.outcome)) ++progress_.failures;
     total_trial_time_s_ += record.duration_s;
     max_trial_time_s_ = std::max(max_trial_time_s_, record.duration_s);
-    const uint64_t index = record.index;
-    records_.emplace(index, std::move(record));
+    order_.add(std::move(record));
     if (reporter_) {
       progress_.elapsed_s = seconds_since(start_);
       reporter_->report(progress_);
     }
   }
 
+  // Grown as trials finish, so a large sequential budget costs nothing until it is used.
+  void mark_finished(uint64_t index) {
+    if (index >= finished_.size())
+      finished_.resize(std::max<uint64_t>(index + 1, 2 * finished_.size()));
+    finished_[index] = true;
+  }
+
   std::mutex mutex_;
-  TrialLogWriter log_;
-  std::map<uint64_t, TrialRecord> records_;
+  UsedTrials used_;
+  IndexOrder order_;
+  std::optional<TrialLogWriter> log_;
+  std::vector<bool> finished_;
   CampaignProgress progress_;
   std::unique_ptr<ProgressReporter> reporter_;
   Clock::time_point start_ = Clock::now();
   double total_trial_time_s_ = 0.0;
   double max_trial_time_s_ = 0.0;
 };
-
-// Feeds the test the finished trials it has not seen yet, in index order, stopping at the
-// first gap: the decision then depends only on the trials' outcomes, never on thread timing.
-void advance_sequential_test(SequentialProbabilityRatioTest& test, const std::string& property,
-                             const std::map<uint64_t, TrialRecord>& records) {
-  while (test.decision() == SequentialDecision::continue_testing) {
-    const auto record = records.find(test.trials());
-    if (record == records.end()) return;
-    const auto verdict = record->second.outcome.verdicts.find(property);
-    if (verdict == record->second.outcome.verdicts.end()) {
-      throw std::runtime_error("trial " + std::to_string(record->first) +
-                               " reports no verdict for the sequential test's property '" +
-                               property + "'");
-    }
-    test.add(verdict->second);
-  }
-}
 
 // Up to `batch_size` unfinished indices from `next` on, below `budget`; advances `next`.
 std::vector<uint64_t> next_batch(const CampaignState& state, uint64_t& next, uint64_t budget,
@@ -191,26 +264,6 @@ std::vector<uint64_t> next_batch(const CampaignState& state, uint64_t& next, uin
     if (!state.finished(next)) batch.push_back(next);
   }
   return batch;
-}
-
-std::vector<PropertyEstimate> estimate_properties(const std::map<uint64_t, TrialRecord>& records,
-                                                  uint64_t trials, double confidence) {
-  std::map<std::string, PropertyEstimate> estimates;
-  for (auto record = records.begin(); record != records.end() && record->first < trials; ++record) {
-    for (const auto& [property, held] : record->second.outcome.verdicts) {
-      PropertyEstimate& estimate = estimates[property];
-      estimate.property = property;
-      ++estimate.trials;
-      if (held) ++estimate.successes;
-    }
-  }
-  std::vector<PropertyEstimate> result;
-  for (auto& [property, estimate] : estimates) {
-    estimate.estimate = static_cast<double>(estimate.successes) / estimate.trials;
-    estimate.interval = clopper_pearson_interval(estimate.successes, estimate.trials, confidence);
-    result.push_back(estimate);
-  }
-  return result;
 }
 
 // The requirements' verdicts as a table, then how many have each verdict and what they mean.
@@ -335,11 +388,8 @@ CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& exec
   summary.confidence = options.confidence;
 
   const fs::path directory(options.output_directory);
-  // Trials beyond this plan (an earlier run planned more) stay in the log but are not used.
-  std::vector<TrialRecord> resumed = prepare_output_directory(options);
-  std::erase_if(resumed,
-                [&](const TrialRecord& record) { return record.index >= summary.plan.trials; });
-  CampaignState state(options, directory / "trials.jsonl", summary.plan.trials, std::move(resumed));
+  prepare_output_directory(options);
+  CampaignState state(options, directory / "trials.jsonl", summary.plan.trials);
   if (options.show_progress) {
     std::ostream& stream = options.progress_stream ? *options.progress_stream : std::cerr;
     stream << "campaign '" << options.fingerprint << "': " << summary.plan.description << ", "
@@ -347,27 +397,19 @@ CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& exec
   }
 
   state.start_clock();
-  if (!options.sequential) {
-    uint64_t next = 0;
-    state.run(executor, next_batch(state, next, summary.plan.trials, summary.plan.trials));
-    summary.trials = summary.plan.trials;
-  } else {
-    const SequentialCampaignOptions& sequential = *options.sequential;
-    SequentialProbabilityRatioTest test(sequential.test);
-    advance_sequential_test(test, sequential.property, state.records());
-    uint64_t next = 0;
-    while (test.decision() == SequentialDecision::continue_testing &&
-           next < sequential.max_trials) {
-      state.run(executor, next_batch(state, next, sequential.max_trials, sequential.batch_size));
-      advance_sequential_test(test, sequential.property, state.records());
-    }
-    summary.trials = test.trials();
-    summary.sequential = SequentialOutcome{sequential.property, sequential.test, test.decision(),
-                                           test.trials(), test.log_likelihood_ratio()};
-  }
+  const uint64_t batch_size =
+      options.sequential ? options.sequential->batch_size : summary.plan.trials;
+  for (uint64_t next = 0; state.used().deciding() && next < summary.plan.trials;)
+    state.run(executor, next_batch(state, next, summary.plan.trials, batch_size));
   state.finish();
 
-  summary.properties = estimate_properties(state.records(), summary.trials, options.confidence);
+  const UsedTrials& used = state.used();
+  summary.trials = used.trials();
+  if (const auto& test = used.test())
+    summary.sequential =
+        SequentialOutcome{options.sequential->property, options.sequential->test, test->decision(),
+                          test->trials(), test->log_likelihood_ratio()};
+  summary.properties = used.estimates();
   for (const Requirement& requirement : options.requirements) {
     const auto estimate =
         std::find_if(summary.properties.begin(), summary.properties.end(),
@@ -377,16 +419,7 @@ CampaignSummary run_campaign(const CampaignOptions& options, TrialExecutor& exec
         judge_requirement(requirement, reported ? estimate->successes : 0,
                           reported ? estimate->trials : 0, summary.trials, options.confidence));
   }
-  for (const auto& [index, record] : state.records()) {
-    if (index >= summary.trials || !is_error(record.outcome)) continue;
-    const nlohmann::json& details = record.outcome.details;
-    summary.errors.push_back({index,
-                              details["error"].is_string() ? details["error"].get<std::string>()
-                                                           : details["error"].dump(),
-                              details.contains("reproduce") && details["reproduce"].is_string()
-                                  ? details["reproduce"].get<std::string>()
-                                  : std::string()});
-  }
+  summary.errors = used.errors();
   summary.timing = state.timing();
   write_json_atomically(directory / "summary.json", summary.to_json());
   write_json_atomically(directory / "timing.json", timing_to_json(summary.timing));

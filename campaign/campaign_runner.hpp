@@ -6,10 +6,15 @@
 // Output directory:
 //   campaign.json  the caller's campaign fingerprint; a resume refuses any other campaign
 //   trials.jsonl   one line per finished trial, appended as trials finish
+//
+// Memory does not grow with the number of trials (but for a bit per trial): the estimates are
+// counts, reduced in index order (campaign/index_order.hpp), and a resume reads the log in one
+// streaming pass.
 //   summary.json   written atomically at the very end, never while trials run; identical for
 //                  any thread count and for a resumed run, so it holds no timing
 //   timing.json    this invocation's timing (wall time, rate, trial times), also at the end
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -52,6 +57,10 @@ struct CampaignOptions {
   // Judged on the final estimates (requirement.hpp); summary.json has "requirements" only when
   // there are some.
   std::vector<Requirement> requirements;
+
+  // Called once for each trial the estimates use, resumed ones included, in index order and one
+  // call at a time: reports that reduce the trials as they come instead of holding them all.
+  std::function<void(const TrialRecord&)> use_trial;
 
   bool show_progress = true;
   // nullptr: standard error, with a single updating line if it is a terminal.

@@ -105,7 +105,8 @@ void hand_over_records(const std::string& lines, const TrialExecutor::Finished& 
 uint64_t chunk_size(uint64_t left, int threads, int total_threads) {
   const uint64_t share = static_cast<uint64_t>(threads);
   const uint64_t divisor = 2 * static_cast<uint64_t>(total_threads);
-  return std::min(left, std::max(share, (left * share + divisor - 1) / divisor));
+  const uint64_t guided = std::max(share, (left * share + divisor - 1) / divisor);
+  return std::min({left, guided, kMaxChunkTrialsPerThread * share});
 }
 
 MpiTrialExecutor::MpiTrialExecutor(ThreadTrialExecutor& local)

@@ -14,9 +14,15 @@
 
 namespace handover {
 
+// The largest chunk per thread of the receiving rank: trials then finish in nearly index order,
+// so the campaign's in-order reduction (campaign/index_order.hpp) holds back a few chunks at
+// most, however many trials the campaign has.
+inline constexpr uint64_t kMaxChunkTrialsPerThread = 16;
+
 // The chunk a rank with `threads` of all ranks' `total_threads` threads gets when `left` trials
 // of the batch are not handed out yet: threads / (2 total_threads) of them, at least one per
-// thread (and at most `left`). Big chunks early, single trials per thread at the end.
+// thread, at most kMaxChunkTrialsPerThread per thread (and at most `left`). Bigger chunks early,
+// single trials per thread at the end.
 uint64_t chunk_size(uint64_t left, int threads, int total_threads);
 
 class MpiTrialExecutor final : public TrialExecutor {

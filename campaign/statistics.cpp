@@ -68,6 +68,16 @@ std::optional<uint64_t> smallest_sufficient(const std::function<bool(uint64_t)>&
   return passing;
 }
 
+MeanInterval student_t_interval(double n, double mean, double squared_deviations,
+                                double confidence) {
+  check_confidence(confidence);
+  if (n < 2.0)
+    throw std::invalid_argument("a confidence interval of a mean needs at least two values");
+  const double standard_error = std::sqrt(squared_deviations / (n - 1.0) / n);
+  const double t = boost::math::quantile(boost::math::students_t(n - 1.0), 0.5 + 0.5 * confidence);
+  return {mean, mean - t * standard_error, mean + t * standard_error};
+}
+
 }  // namespace
 
 ProbabilityInterval clopper_pearson_interval(uint64_t successes, uint64_t trials,
@@ -93,17 +103,24 @@ ProbabilityInterval wilson_interval(uint64_t successes, uint64_t trials, double 
 }
 
 MeanInterval mean_confidence_interval(const std::vector<double>& values, double confidence) {
-  check_confidence(confidence);
-  if (values.size() < 2) {
-    throw std::invalid_argument("a confidence interval of a mean needs at least two values");
-  }
   const auto n = static_cast<double>(values.size());
   const double mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
   double squares = 0.0;
   for (double value : values) squares += (value - mean) * (value - mean);
-  const double standard_error = std::sqrt(squares / (n - 1.0) / n);
-  const double t = boost::math::quantile(boost::math::students_t(n - 1.0), 0.5 + 0.5 * confidence);
-  return {mean, mean - t * standard_error, mean + t * standard_error};
+  return student_t_interval(n, mean, squares, confidence);
+}
+
+void RunningMean::add(double value) {
+  ++count_;
+  sum_ += value;
+  const double deviation = value - welford_mean_;
+  welford_mean_ += deviation / static_cast<double>(count_);
+  squared_deviations_ += deviation * (value - welford_mean_);
+}
+
+MeanInterval RunningMean::interval(double confidence) const {
+  return student_t_interval(static_cast<double>(count_), count_ ? mean() : 0.0, squared_deviations_,
+                            confidence);
 }
 
 uint64_t hoeffding_sample_size(double half_width, double confidence) {

@@ -32,6 +32,22 @@ struct MeanInterval {
 // mean ± t(1-α/2; n-1)·s/√n with the Student t quantile; needs at least two values.
 MeanInterval mean_confidence_interval(const std::vector<double>& values, double confidence);
 
+// The same over values fed one at a time, without keeping them: the mean as their sum over n
+// (as above, so equal to it for values fed in the same order), the spread by Welford's update.
+class RunningMean {
+ public:
+  void add(double value);
+  uint64_t count() const { return count_; }
+  double mean() const { return sum_ / static_cast<double>(count_); }
+  MeanInterval interval(double confidence) const;  // needs at least two values
+
+ private:
+  uint64_t count_ = 0;
+  double sum_ = 0.0;
+  double welford_mean_ = 0.0;
+  double squared_deviations_ = 0.0;
+};
+
 // The interval cut to the support [low, high] of the quantity (a percentage: [0, 100]): the
 // Student-t interval assumes normal means and, with few values, can reach outside it.
 MeanInterval clip_to_support(MeanInterval interval, double low, double high);

@@ -1,8 +1,11 @@
 #include "campaign/trial_executor.hpp"
 
-#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -30,12 +33,31 @@ ThreadTrialExecutor::ThreadTrialExecutor(int threads, TrialFunction run_trial)
     : arena_(threads > 0 ? threads : tbb::task_arena::automatic),
       run_trial_(std::move(run_trial)) {}
 
+// Each thread takes the next index in turn, so trials finish in nearly index order (what the
+// campaign's in-order reduction holds back stays a few trials per thread); after a trial throws,
+// no new one starts.
 void ThreadTrialExecutor::run(const std::vector<uint64_t>& indices, const Finished& finished) {
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr first_error;
+  std::mutex error_mutex;
   arena_.execute([&] {
-    tbb::parallel_for(size_t{0}, indices.size(), [&](size_t position) {
-      finished(run_timed_trial(run_trial_, indices[position]));
-    });
+    tbb::task_group threads;
+    for (int t = 0; t < arena_.max_concurrency(); ++t)
+      threads.run([&] {
+        for (size_t position; !failed && (position = next++) < indices.size();) {
+          try {
+            finished(run_timed_trial(run_trial_, indices[position]));
+          } catch (...) {
+            const std::lock_guard<std::mutex> lock(error_mutex);
+            if (!first_error) first_error = std::current_exception();
+            failed = true;
+          }
+        }
+      });
+    threads.wait();
   });
+  if (first_error) std::rethrow_exception(first_error);
 }
 
 }  // namespace handover

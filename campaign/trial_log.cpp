@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "core/text_file.hpp"
 
 namespace handover {
 
@@ -40,32 +38,44 @@ TrialRecord trial_record_from_json(const nlohmann::json& value) {
   return record;
 }
 
-std::vector<TrialRecord> recover_trial_log(const std::string& path) {
-  const std::string text = read_text_file(path);
-
-  std::vector<TrialRecord> records;
-  std::set<uint64_t> seen;
-  size_t line_start = 0;
-  int line_number = 0;
-  while (true) {
-    const size_t line_end = text.find('\n', line_start);
-    if (line_end == std::string::npos) break;  // nothing, or a line cut short by a kill
-    ++line_number;
+void read_trial_log(const std::string& path, const std::function<void(TrialRecord)>& take) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, 0, "", "cannot open the trial log");
+  // Far above any campaign's size (campaign files allow 10⁹ trials): a bigger index is damage,
+  // and would make the bit vector huge.
+  constexpr uint64_t kLargestIndex = uint64_t{1} << 40;
+  std::vector<bool> seen;
+  std::string line;
+  uint64_t complete_bytes = 0;
+  for (int line_number = 1; std::getline(file, line); ++line_number) {
+    if (file.eof()) break;  // no newline: a line cut short by a kill
     TrialRecord record;
     try {
-      record = trial_record_from_json(
-          nlohmann::json::parse(text.begin() + line_start, text.begin() + line_end));
+      record = trial_record_from_json(nlohmann::json::parse(line));
     } catch (const std::exception& error) {
       throw InputError(path, line_number, "", std::string("not a trial record: ") + error.what());
     }
-    if (!seen.insert(record.index).second) {
+    if (record.index > kLargestIndex)
+      throw InputError(path, line_number, "index",
+                       "trial " + std::to_string(record.index) + " is beyond any campaign");
+    if (record.index >= seen.size())
+      seen.resize(std::max<uint64_t>(record.index + 1, 2 * seen.size()));
+    if (seen[record.index])
       throw InputError(path, line_number, "index",
                        "trial " + std::to_string(record.index) + " appears twice");
-    }
-    records.push_back(std::move(record));
-    line_start = line_end + 1;
+    seen[record.index] = true;
+    complete_bytes += line.size() + 1;
+    take(std::move(record));
   }
-  if (line_start < text.size()) std::filesystem::resize_file(path, line_start);
+  if (file.bad()) throw InputError(path, 0, "", "read failed (I/O error)");
+  file.close();
+  if (complete_bytes < std::filesystem::file_size(path))
+    std::filesystem::resize_file(path, complete_bytes);
+}
+
+std::vector<TrialRecord> recover_trial_log(const std::string& path) {
+  std::vector<TrialRecord> records;
+  read_trial_log(path, [&](TrialRecord record) { records.push_back(std::move(record)); });
   std::sort(records.begin(), records.end(),
             [](const TrialRecord& a, const TrialRecord& b) { return a.index < b.index; });
   return records;

@@ -3,6 +3,7 @@
 // and flushed as trials finish (in completion order), so an interrupted campaign can resume.
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -32,9 +33,12 @@ nlohmann::json to_json(const TrialRecord& record);
 // Throws std::invalid_argument when `value` is not a trial record.
 TrialRecord trial_record_from_json(const nlohmann::json& value);
 
-// Reads a trial log left by an earlier run, sorted by index. A last line without its newline
-// (the run was killed mid-write) is dropped and cut from the file so appending resumes
+// Reads a trial log left by an earlier run one line at a time, handing each record to `take` in
+// file order (memory: one line, and a bit per index to find repeats). A last line without its
+// newline (the run was killed mid-write) is dropped and cut from the file so appending resumes
 // cleanly; any other malformed line, or an index seen twice, is an InputError naming the line.
+void read_trial_log(const std::string& path, const std::function<void(TrialRecord)>& take);
+// The same, all records at once, sorted by index (small logs: tests, reports of one figure).
 std::vector<TrialRecord> recover_trial_log(const std::string& path);
 
 class TrialLogWriter {

@@ -7,10 +7,12 @@ add_library(handover_properties
   counterexample.cpp
   coverage.cpp
   estimate_signals.cpp
+  failure_traces.cpp
   fig14.cpp
   fig14_campaign.cpp
   fig14_config.cpp
   handover_campaign.cpp
+  kept_failures.cpp
   property_suite.cpp
 )
 add_library(handover::properties ALIAS handover_properties)

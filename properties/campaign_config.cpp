@@ -166,6 +166,17 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
       throw root.error("requirements", "expected at least one requirement (or leave the key out)");
   }
   c.shrink = root.boolean_or("shrink", c.shrink);
+  if (root.has("failure_traces")) {
+    const ConfigMap traces = root.map("failure_traces");
+    c.failure_traces.worst_per_property = static_cast<size_t>(traces.integer_or(
+        "worst_per_property", static_cast<int>(c.failure_traces.worst_per_property), {0, 1e6}));
+    if (traces.has("first") && traces.text("first") == "all")
+      c.failure_traces.first_failures = std::nullopt;
+    else
+      c.failure_traces.first_failures = static_cast<size_t>(
+          traces.integer_or("first", static_cast<int>(*c.failure_traces.first_failures), {0, 1e9}));
+    traces.reject_unknown_keys();
+  }
   root.reject_unknown_keys();
   return c;
 }

@@ -21,6 +21,8 @@
 //   confidence: 0.95
 //   requirements:                     # optional: judged at `confidence` (campaign/requirement.hpp)
 //     task.safe: {at_least: 0.9}      # a property the campaign reports, and P(it holds) ≥ 0.9
+//   failure_traces: {worst_per_property: 5, first: 10}   # optional: which failing traces to
+//                                     # keep (first: all keeps every one); the defaults shown
 #include <map>
 #include <string>
 #include <vector>
@@ -30,6 +32,15 @@
 #include "core/config_overrides.hpp"
 
 namespace handover {
+
+using TrialParameters = std::map<std::string, double>;
+
+// Which failing trials keep their traces (properties/kept_failures.hpp): the worst of each
+// property and the failing trials of lowest index.
+struct KeptFailureCounts {
+  size_t worst_per_property = 5;
+  std::optional<size_t> first_failures = 10;  // none: every failing trial
+};
 
 struct CampaignConfig {
   std::string file;
@@ -52,7 +63,8 @@ struct CampaignConfig {
   std::optional<SequentialCampaignOptions> sequential;
   std::vector<Requirement> requirements;  // in file order
   bool shrink = true;  // shrink the worst failing trial's parameters toward nominal
-  std::string text;    // the file's bytes, for the fingerprint
+  KeptFailureCounts failure_traces;
+  std::string text;  // the file's bytes, for the fingerprint
 
   static CampaignConfig load(const std::string& path);
   // `text` as if read from `path` (relative file names resolve beside it).

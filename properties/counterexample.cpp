@@ -1,30 +1,12 @@
 #include "properties/counterexample.hpp"
 
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "campaign/shrink.hpp"
 #include "core/csv.hpp"
 
 namespace handover {
-namespace {
-
-// How far a trial's faults and mismatches are from the nominal case: the sum over the
-// parameters that have a nominal value of |value − nominal| over the width of their range.
-double distance_from_nominal(const CampaignConfig& config, const TrialParameters& parameters) {
-  double distance = 0.0;
-  for (const auto& [name, distribution] : config.parameters) {
-    const auto value = parameters.find(name);
-    if (!distribution.nominal() || value == parameters.end()) continue;
-    const double width = distribution.upper() - distribution.lower();
-    if (width > 0.0 && std::isfinite(width))
-      distance += std::abs(value->second - *distribution.nominal()) / width;
-  }
-  return distance;
-}
-
-}  // namespace
 
 std::string reproduce_command(const CampaignConfig& config, uint64_t trial,
                               const TrialParameters& p) {
@@ -62,31 +44,17 @@ nlohmann::json Counterexample::to_json() const {
 }
 
 std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
-                                                   const std::vector<TrialRecord>& records,
-                                                   bool shrink, const std::string& only) {
+                                                   const KeptFailures& failures, bool shrink,
+                                                   const std::string& property) {
   std::optional<Counterexample> worst;
-  // Lowest robustness first; among equals (every boolean failure is −∞), the trial nearest the
-  // nominal case; then the lowest index.
-  std::pair<double, double> worst_key{std::numeric_limits<double>::infinity(), 0.0};
-  for (const TrialRecord& record : records)
-    for (const auto& [property, holds] : record.outcome.verdicts) {
-      if (holds || is_indicator(property) || (!only.empty() && property != only)) continue;
-      const nlohmann::json& robustness = record.outcome.details["robustness"];
-      // A failure without a finite margin (a boolean one) ranks as the worst of all.
-      const double value = robustness.contains(property) ? robustness[property].get<double>()
-                                                         : -std::numeric_limits<double>::infinity();
-      const std::pair<double, double> key{
-          value,
-          distance_from_nominal(campaign.config(),
-                                record.outcome.details["parameters"].get<TrialParameters>())};
-      if (worst && !(key < worst_key)) continue;
-      worst_key = key;
-      worst = Counterexample{};
-      worst->trial = record.index;
-      worst->property = property;
-      worst->scenario = record.outcome.details["scenario"].get<std::string>();
-      if (std::isfinite(value)) worst->robustness = value;
-    }
+  if (const auto found = failures.worst_of(property)) {
+    const auto& [name, failure] = *found;
+    worst = Counterexample{};
+    worst->trial = failure.rank.trial;
+    worst->property = name;
+    worst->scenario = failure.scenario;
+    if (std::isfinite(failure.rank.robustness)) worst->robustness = failure.rank.robustness;
+  }
   if (!worst) return worst;
   worst->original = campaign.draw_parameters(worst->trial);
   worst->minimal = worst->original;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "campaign/trial_log.hpp"
 #include "properties/handover_campaign.hpp"
+#include "properties/kept_failures.hpp"
 
 namespace handover {
 
@@ -28,13 +28,13 @@ struct Counterexample {
 std::string reproduce_command(const CampaignConfig& config, uint64_t trial,
                               const TrialParameters& parameters);
 
-// The failing trial whose failing property has the lowest robustness; ties (every boolean
-// failure has robustness −∞) go to the trial whose parameters are nearest their nominal values
-// (the sum of |value − nominal| over each range's width), then to the lowest index. Only
-// failures of `property` count when it is given. None if no trial failed.
+// The worst of the kept failures (FailureRank: the lowest robustness; ties, as every boolean
+// failure is −∞, to the trial nearest the nominal case, then to the lowest index), its
+// parameters shrunk when `shrink`. Only failures of `property` count when it is given. None if
+// no trial failed.
 std::optional<Counterexample> worst_counterexample(const HandoverCampaign& campaign,
-                                                   const std::vector<TrialRecord>& records,
-                                                   bool shrink, const std::string& property = "");
+                                                   const KeptFailures& failures, bool shrink,
+                                                   const std::string& property = "");
 
 // "Worst counterexample: trial 60 (transfer) fails <property>[ with robustness r]; shrunk in
 // 55 runs to: name=value ..." (or "not shrunk: ..."), then "Reproduce: <command>".

@@ -127,50 +127,46 @@ std::string percent(const CoverageEntry::Count& c) {
 
 }  // namespace
 
-Coverage coverage_from_records(const std::vector<TrialRecord>& records, const PhaModel& model) {
-  Coverage coverage;
-  coverage.fault_kinds = {"no fault"};
-  auto entry_index = [&](const std::string& command, const std::string& from,
-                         const std::string& to) {
-    for (size_t e = 0; e < coverage.entries.size(); ++e) {
-      const CoverageEntry& entry = coverage.entries[e];
-      if (entry.command == command && entry.from == from && entry.to == to) return e;
-    }
-    coverage.entries.push_back({command, from, to, 0.0, {}, {}});
-    return coverage.entries.size() - 1;
-  };
+size_t Coverage::entry(const std::string& command, const std::string& from, const std::string& to) {
+  for (size_t e = 0; e < entries.size(); ++e)
+    if (entries[e].command == command && entries[e].from == from && entries[e].to == to) return e;
+  entries.push_back({command, from, to, 0.0, {}, {}});
+  return entries.size() - 1;
+}
+
+CoverageTally::CoverageTally(const PhaModel& model) : model_(model) {
+  coverage_.fault_kinds = {"no fault"};
   for (int c = 0; c < static_cast<int>(model.commands.size()); ++c)
     for (int from = 0; from < model.mode_count(); ++from)
       for (int to = 0; to < model.mode_count(); ++to)
         if (model.transitions[c](from, to) > 0.0)
-          coverage.entries[entry_index(model.commands[c], model.modes[from], model.modes[to])]
+          coverage_.entries[coverage_.entry(model.commands[c], model.modes[from], model.modes[to])]
               .model_probability = model.transitions[c](from, to);
+}
 
-  for (const TrialRecord& record : records) {
-    const nlohmann::json& details = record.outcome.details;
-    if (!details.contains("command_outcomes")) continue;
-    ++coverage.trials;
-    std::vector<std::string> faults;
-    for (const nlohmann::json& fault : details.value("faults", nlohmann::json::array()))
-      faults.push_back(fault.get<std::string>());
-    if (faults.empty()) faults.push_back("no fault");
-    for (const std::string& fault : faults)
-      if (std::find(coverage.fault_kinds.begin(), coverage.fault_kinds.end(), fault) ==
-          coverage.fault_kinds.end())
-        coverage.fault_kinds.push_back(fault);
-    for (const CommandOutcome& o : outcomes_from_json(details["command_outcomes"], record.index)) {
-      if ((!o.command.empty() && model.command_index(o.command) < 0) ||
-          model.mode_index(o.from) < 0 || model.mode_index(o.to) < 0)
-        throw std::invalid_argument("trial " + std::to_string(record.index) +
-                                    ": a command outcome names a command or mode the model "
-                                    "does not know: " +
-                                    o.command + " " + o.from + " -> " + o.to);
-      CoverageEntry& entry = coverage.entries[entry_index(o.command, o.from, o.to)];
-      count(entry.all, o);
-      for (const std::string& fault : faults) count(entry.by_fault[fault], o);
-    }
+void CoverageTally::add(const TrialRecord& record) {
+  const nlohmann::json& details = record.outcome.details;
+  if (!details.contains("command_outcomes")) return;
+  ++coverage_.trials;
+  std::vector<std::string> faults;
+  for (const nlohmann::json& fault : details.value("faults", nlohmann::json::array()))
+    faults.push_back(fault.get<std::string>());
+  if (faults.empty()) faults.push_back("no fault");
+  for (const std::string& fault : faults)
+    if (std::find(coverage_.fault_kinds.begin(), coverage_.fault_kinds.end(), fault) ==
+        coverage_.fault_kinds.end())
+      coverage_.fault_kinds.push_back(fault);
+  for (const CommandOutcome& o : outcomes_from_json(details["command_outcomes"], record.index)) {
+    if ((!o.command.empty() && model_.command_index(o.command) < 0) ||
+        model_.mode_index(o.from) < 0 || model_.mode_index(o.to) < 0)
+      throw std::invalid_argument("trial " + std::to_string(record.index) +
+                                  ": a command outcome names a command or mode the model "
+                                  "does not know: " +
+                                  o.command + " " + o.from + " -> " + o.to);
+    CoverageEntry& entry = coverage_.entries[coverage_.entry(o.command, o.from, o.to)];
+    count(entry.all, o);
+    for (const std::string& fault : faults) count(entry.by_fault[fault], o);
   }
-  return coverage;
 }
 
 std::vector<const CoverageEntry*> Coverage::never_exercised() const {

@@ -55,11 +55,23 @@ struct Coverage {
   std::vector<const CoverageEntry*> never_exercised() const;
   std::string table() const;
   nlohmann::json to_json() const;
+  // The entry of this outcome, appended when new.
+  size_t entry(const std::string& command, const std::string& from, const std::string& to);
 };
 
-// Over the records' details.command_outcomes and details.faults (hand-over campaign trials;
-// records without them, such as errored trials, are skipped). Throws std::invalid_argument,
-// naming the trial, for a record naming a command or mode the model does not know.
-Coverage coverage_from_records(const std::vector<TrialRecord>& records, const PhaModel& model);
+// Coverage over trial records fed one at a time (memory: the table, not the trials).
+class CoverageTally {
+ public:
+  explicit CoverageTally(const PhaModel& model);
+  // Counts the record's details.command_outcomes and details.faults (hand-over campaign
+  // trials; records without them, such as errored trials, are skipped). Throws
+  // std::invalid_argument, naming the trial, for a command or mode the model does not know.
+  void add(const TrialRecord& record);
+  const Coverage& coverage() const { return coverage_; }
+
+ private:
+  const PhaModel& model_;
+  Coverage coverage_;
+};
 
 }  // namespace handover

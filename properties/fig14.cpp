@@ -67,29 +67,31 @@ Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
   return summary;
 }
 
-std::string map_error_by_scenario(const std::vector<TrialRecord>& records, uint64_t trials,
-                                  double confidence) {
-  std::map<std::string, std::vector<double>> errors;
-  for (const TrialRecord& record : records)
-    if (record.index < trials && !is_error(record.outcome))
-      errors[record.outcome.details["scenario"].get<std::string>()].push_back(
-          record.outcome.details["map_error_percent"].get<double>());
+void MapErrorByScenario::add(const TrialRecord& record) {
+  if (is_error(record.outcome)) return;
+  const nlohmann::json& details = record.outcome.details;
+  errors_[details.at("scenario").get<std::string>()].add(
+      details.at("map_error_percent").get<double>());
+}
+
+std::string MapErrorByScenario::report(double confidence) const {
   std::ostringstream text;
   text << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
        << " % Student-t interval of the mean, cut to [0, 100] %";
-  const bool few = std::any_of(errors.begin(), errors.end(),
-                               [](const auto& scenario) { return scenario.second.size() < 10; });
+  const bool few = std::any_of(errors_.begin(), errors_.end(),
+                               [](const auto& scenario) { return scenario.second.count() < 10; });
   if (few) text << " (under 10 trials it is wide and often cut)";
   text << "\n";
-  for (const auto& [scenario, values] : errors) {
+  for (const auto& [scenario, errors] : errors_) {
     char line[160];
-    if (values.size() < 2) {
-      std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(), values[0]);
+    if (errors.count() < 2) {
+      std::snprintf(line, sizeof line, "  %-9s %.2f %% (1 trial)\n", scenario.c_str(),
+                    errors.mean());
     } else {
-      const MeanInterval m =
-          clip_to_support(mean_confidence_interval(values, confidence), 0.0, 100.0);
-      std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%zu trials)\n",
-                    scenario.c_str(), m.mean, m.lower, m.upper, values.size());
+      const MeanInterval m = clip_to_support(errors.interval(confidence), 0.0, 100.0);
+      std::snprintf(line, sizeof line, "  %-9s %.2f %% [%.2f, %.2f] (%llu trials)\n",
+                    scenario.c_str(), m.mean, m.lower, m.upper,
+                    static_cast<unsigned long long>(errors.count()));
     }
     text << line;
   }

@@ -2,11 +2,13 @@
 // Fig. 14 of the paper: the percentage of 0.1 s steps at which the MAP mode differs from the
 // true mode, per scenario and object mass, as a report over a campaign's trial log (the trials
 // are properties/fig14_campaign.hpp's).
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "campaign/statistics.hpp"
 #include "campaign/trial_log.hpp"
 #include "pha/estimator.hpp"
 
@@ -53,10 +55,17 @@ Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
                                 std::optional<size_t> variant = std::nullopt);
 
 // The Fig. 14 quantity of any campaign whose trials record details.scenario and
-// details.map_error_percent (the hand-over campaign), over its trials below `trials`, per
-// scenario: mean and Student-t interval (clipped at 0), as printed after the campaign table.
-std::string map_error_by_scenario(const std::vector<TrialRecord>& records, uint64_t trials,
-                                  double confidence);
+// details.map_error_percent (the hand-over campaign), per scenario, over trials fed one at a
+// time (errored ones skipped; in index order, for sums that do not depend on timing): the mean
+// and its Student-t interval, cut to [0, 100] %, as printed after the campaign table.
+class MapErrorByScenario {
+ public:
+  void add(const TrialRecord& record);
+  std::string report(double confidence) const;
+
+ private:
+  std::map<std::string, RunningMean> errors_;
+};
 
 // One estimator configuration of an accuracy-versus-cost comparison.
 struct EstimatorVariant {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -53,11 +52,13 @@ void canonical_yaml(const YAML::Node& node, std::string& out) {
   }
 }
 
-// What a campaign file says its trials are: its canonical content without `requirements`, which
-// judge the trials but do not change them (so new thresholds reuse the trials already run).
+// What a campaign file says its trials are: its canonical content without `requirements` and
+// `failure_traces`, which judge the trials or choose what to keep of them but do not change them
+// (so new thresholds reuse the trials already run).
 std::string trial_content(const std::string& text) {
   YAML::Node root = YAML::Load(text);
   root.remove("requirements");
+  root.remove("failure_traces");
   std::string out;
   canonical_yaml(root, out);
   return out;
@@ -224,8 +225,7 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   return result;
 }
 
-TrialOutcome HandoverCampaign::operator()(uint64_t trial,
-                                          const std::string& failure_directory) const {
+TrialOutcome HandoverCampaign::operator()(uint64_t trial, FailureTraces* failure_traces) const {
   const TrialParameters parameters = draw_parameters(trial);
   HandoverTrial result;
   try {
@@ -240,10 +240,7 @@ TrialOutcome HandoverCampaign::operator()(uint64_t trial,
                        {"reproduce", reproduce_command(config_, trial, parameters)}};
     return errored;
   }
-  if (any_requirement_failed(result.outcome) && !failure_directory.empty()) {
-    std::filesystem::create_directories(failure_directory);
-    write_trace(result.run.trace, failure_directory + "/trial_" + std::to_string(trial) + ".csv");
-  }
+  if (failure_traces) failure_traces->offer(trial, result.outcome, result.run.trace);
   return result.outcome;
 }
 

@@ -9,12 +9,11 @@
 #include "core/task.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_config.hpp"
+#include "properties/failure_traces.hpp"
 #include "properties/property_suite.hpp"
 #include "simulation/online_trial.hpp"
 
 namespace handover {
-
-using TrialParameters = std::map<std::string, double>;
 
 struct HandoverTrial {
   std::string scenario;
@@ -34,9 +33,9 @@ class HandoverCampaign {
   TrialParameters draw_parameters(uint64_t trial) const;
   // Trial `trial` with the given parameters (drawn, or changed while shrinking).
   HandoverTrial run(uint64_t trial, const TrialParameters& parameters) const;
-  // Trial `trial` as the campaign runner calls it; a failing trial's trace is written to
-  // `failure_directory`/trial_<i>.csv when that is not empty.
-  TrialOutcome operator()(uint64_t trial, const std::string& failure_directory) const;
+  // Trial `trial` as the campaign runner calls it; a failing trial's trace is offered to
+  // `failure_traces` when given.
+  TrialOutcome operator()(uint64_t trial, FailureTraces* failure_traces = nullptr) const;
 
   // The campaign runner's options for this campaign (fingerprint from the file's bytes).
   CampaignOptions runner_options(const std::string& output_directory, int threads) const;

@@ -17,8 +17,10 @@
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/coverage.hpp"
+#include "properties/failure_traces.hpp"
 #include "properties/fig14_campaign.hpp"
 #include "properties/fig14_config.hpp"
+#include "properties/kept_failures.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
@@ -31,8 +33,9 @@ struct CampaignCommandOptions {
   std::optional<uint64_t> trial;
   std::vector<std::string> overrides;
   std::string trace;
-  std::string junit;    // a JUnit XML report to write
-  std::string falsify;  // a property to search for failures of
+  std::string junit;                       // a JUnit XML report to write
+  std::string falsify;                     // a property to search for failures of
+  std::optional<std::string> keep_traces;  // "all" or a number: overrides failure_traces.first
   FalsificationOptions falsification;
 };
 
@@ -135,20 +138,6 @@ void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses
                                         [](const std::string&) { return std::string(); }));
 }
 
-// Which of the model's command outcomes the trials the estimates use realised, printed and
-// written to coverage.json.
-void report_coverage(const HandoverCampaign& campaign, const std::vector<TrialRecord>& records,
-                     uint64_t trials, const std::string& output) {
-  std::vector<TrialRecord> used;
-  for (const TrialRecord& record : records)
-    if (record.index < trials) used.push_back(record);
-  const Coverage coverage = coverage_from_records(used, PhaModel::load(campaign.config().model));
-  AtomicFile file(output + "/coverage.json");
-  file.stream() << coverage.to_json().dump(2) << '\n';
-  file.commit();
-  std::cout << coverage.table() << "Coverage written to " << output << "/coverage.json.\n";
-}
-
 void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
   FalsificationOptions options = o.falsification;
   options.seed = campaign.config().seed;
@@ -168,43 +157,109 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
             << "/falsification.json.\n";
 }
 
+// The campaign's reports, reduced from the trials the estimates use as they come (in index
+// order, resumed ones included), so they hold no trial records: the Fig. 14 error per scenario,
+// the coverage of the automaton, the failures worth keeping and a list of every failing trial.
+class CampaignReports {
+ public:
+  CampaignReports(const HandoverCampaign& campaign, KeptFailureCounts counts,
+                  const std::string& failure_list)
+      : model_(PhaModel::load(campaign.config().model)),
+        coverage_(model_),
+        kept_(campaign.config(), counts),
+        failure_list_(failure_list) {
+    failure_list_.stream() << "# The failing trials; rerun one with: handover campaign "
+                           << campaign.config().file << " --trial <trial> --trace t.csv\n"
+                           << "trial\tscenario\tfailed\n";
+  }
+
+  void add(const TrialRecord& record) {
+    map_errors_.add(record);
+    coverage_.add(record);
+    kept_.add(record.index, record.outcome);
+    if (!any_requirement_failed(record.outcome)) return;
+    std::string failed;
+    for (const auto& [name, holds] : record.outcome.verdicts)
+      if (!holds && !is_indicator(name)) failed += (failed.empty() ? "" : ",") + name;
+    failure_list_.stream() << record.index << '\t' << record.outcome.details.value("scenario", "")
+                           << '\t' << failed << '\n';
+  }
+
+  const MapErrorByScenario& map_errors() const { return map_errors_; }
+  const Coverage& coverage() const { return coverage_.coverage(); }
+  const KeptFailures& kept() const { return kept_; }
+  void commit_failure_list() { failure_list_.commit(); }
+
+ private:
+  PhaModel model_;
+  MapErrorByScenario map_errors_;
+  CoverageTally coverage_;
+  KeptFailures kept_;
+  AtomicFile failure_list_;
+};
+
 void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandOptions& o,
                         const CampaignProcesses& processes) {
-  const CampaignOptions options = campaign.runner_options(o.output, o.threads);
+  const CampaignConfig& config = campaign.config();
+  CampaignOptions options = campaign.runner_options(o.output, o.threads);
+  KeptFailureCounts counts = config.failure_traces;
+  if (o.keep_traces)
+    counts.first_failures =
+        *o.keep_traces == "all" ? std::nullopt : std::optional<size_t>(std::stoul(*o.keep_traces));
   if (processes.rank() == 0) {
-    std::cout << "Campaign '" << campaign.config().name
-              << "': " << plan_campaign(options).description;
+    std::cout << "Campaign '" << config.name << "': " << plan_campaign(options).description;
     if (processes.size() > 1) std::cout << ", over " << processes.size() << " MPI processes";
     std::cout << ".\n";
   }
-  const std::string failures = o.output + "/failures";
+  std::optional<CampaignReports> reports;
+  if (processes.rank() == 0) {
+    check_output_file(o.output, "failures.tsv");
+    reports.emplace(campaign, counts, o.output + "/failures.tsv");
+    options.use_trial = [&](const TrialRecord& record) { reports->add(record); };
+  }
+  FailureTraces traces(o.output + "/failures", config, counts);
   const std::optional<CampaignSummary> summary =
-      processes.run(options, [&](uint64_t trial) { return campaign(trial, failures); });
+      processes.run(options, [&](uint64_t trial) { return campaign(trial, &traces); });
   if (!summary) return;  // not rank 0, which reports
   std::cout << summary->BriefReport();
-  const std::vector<TrialRecord> records = recover_trial_log(o.output + "/trials.jsonl");
   // The Fig. 14 quantity over the trials the estimates use (a sequential test discards later
   // ones), per scenario.
-  std::cout << map_error_by_scenario(records, summary->trials, campaign.config().confidence);
-  report_coverage(campaign, records, summary->trials, o.output);
-  const auto counterexample = worst_counterexample(campaign, records, campaign.config().shrink);
+  std::cout << reports->map_errors().report(config.confidence);
+  const Coverage& coverage = reports->coverage();
+  AtomicFile coverage_file(o.output + "/coverage.json");
+  coverage_file.stream() << coverage.to_json().dump(2) << '\n';
+  coverage_file.commit();
+  std::cout << coverage.table() << "Coverage written to " << o.output << "/coverage.json.\n";
+  reports->commit_failure_list();
+
+  const KeptFailures& kept = reports->kept();
+  const std::vector<uint64_t> missing = traces.prune(kept.trials());
+  const auto counterexample = worst_counterexample(campaign, kept, config.shrink);
   if (counterexample) {
     AtomicFile file(o.output + "/counterexample.json");
     file.stream() << counterexample->to_json().dump(2) << '\n';
     file.commit();
-    std::cout << describe(*counterexample) << "\nFailing traces in " << failures << "/, details in "
-              << o.output << "/counterexample.json.\n";
+    const uint64_t with_trace = kept.trials().size() - missing.size();
+    std::cout << describe(*counterexample) << "\n"
+              << kept.failing_trials() << " failing trials, listed in " << o.output
+              << "/failures.tsv; traces of " << with_trace << " in " << traces.directory()
+              << "/ (the " << counts.worst_per_property << " worst per property and the "
+              << (counts.first_failures ? "first " + std::to_string(*counts.first_failures)
+                                        : std::string("others"))
+              << "); details in " << o.output << "/counterexample.json.\n";
+    if (!missing.empty())
+      std::cout << missing.size() << " kept trials have no trace (run before traces were kept "
+                << "this way); rerun one with --trial <trial> --trace t.csv.\n";
   } else {
     std::cout << (summary->errors.empty() ? "No trial failed.\n" : "No finished trial failed.\n");
   }
   if (!o.junit.empty()) {
     // Each failing case names its property's worst trial, as run (the shrunk one for the
     // property of the campaign's worst counterexample).
-    write_junit(o.junit,
-                campaign_junit(campaign.config().name, *summary, [&](const std::string& property) {
+    write_junit(o.junit, campaign_junit(config.name, *summary, [&](const std::string& property) {
                   if (counterexample && counterexample->property == property)
                     return describe(*counterexample);
-                  const auto worst = worst_counterexample(campaign, records, false, property);
+                  const auto worst = worst_counterexample(campaign, kept, false, property);
                   return worst ? describe(*worst) : std::string();
                 }));
   }
@@ -242,6 +297,11 @@ void add_campaign_command(CLI::App& app) {
   command->add_option("--junit", options->junit,
                       "Also write a JUnit XML report here: a test case per requirement (per "
                       "property when the campaign has none)");
+  command
+      ->add_option("--keep-traces", options->keep_traces,
+                   "Keep the traces of the first N failing trials (or all) besides the worst per "
+                   "property (default: the campaign's failure_traces, else 10)")
+      ->check(CLI::IsMember({"all"}) | CLI::NonNegativeNumber);
   command->add_option("--falsify", options->falsify,
                       "Search the parameters' ranges for the lowest robustness of this property "
                       "(suite.property) on trial --trial (default 0); writes falsification.json");

@@ -3,7 +3,7 @@ handover_test(test_campaign_statistics
   LIBRARIES handover::campaign)
 handover_test(test_campaign
   SOURCES test_campaign_runner.cpp test_distribution.cpp test_junit_xml.cpp
-    test_progress_reporter.cpp test_trial_executor.cpp test_trial_log.cpp
+    test_index_order.cpp test_progress_reporter.cpp test_trial_executor.cpp test_trial_log.cpp
   LIBRARIES handover::campaign)
 handover_test(test_campaign_shrink
   SOURCES test_falsification.cpp test_shrink.cpp

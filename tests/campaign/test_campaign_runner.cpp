@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -96,6 +97,41 @@ TEST(CampaignRunner, ResumeAfterAKillGivesTheSameSummary) {
   EXPECT_EQ(summary.timing.resumed_trials, 20u);
   EXPECT_EQ(read_text_file(resumed + "/summary.json"),
             read_text_file(directory.file("clean/summary.json")));
+}
+
+// Reports that reduce the trials as they come see each used trial once, in index order, resumed
+// ones included, whatever order the threads finish them in.
+TEST(CampaignRunner, UseTrialSeesEveryUsedTrialOnceInIndexOrder) {
+  testing::TempDir directory;
+  const std::string output = directory.file("out");
+  auto uneven = [](uint64_t index) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200 * (index % 5)));
+    return synthetic_trial(index);
+  };
+  run_campaign(fixed_options(output, 30, 2), uneven);
+  // Keep the log's first 12 lines (trials finished out of order) to resume from.
+  std::istringstream lines(read_text_file(output + "/trials.jsonl"));
+  std::string line, kept;
+  for (int count = 0; count < 12 && std::getline(lines, line); ++count) kept += line + "\n";
+  std::ofstream(output + "/trials.jsonl") << kept;
+  CampaignOptions options = fixed_options(output, 60, 3);
+  std::vector<uint64_t> seen;
+  options.use_trial = [&](const TrialRecord& record) { seen.push_back(record.index); };
+  run_campaign(options, uneven);
+  std::vector<uint64_t> expected(60);
+  std::iota(expected.begin(), expected.end(), 0);
+  EXPECT_EQ(seen, expected);
+}
+
+// A sequential test's used trials end at its decision: later ones were run but are not used.
+TEST(CampaignRunner, UseTrialStopsAtTheSequentialDecision) {
+  testing::TempDir directory;
+  CampaignOptions options = sequential_options(directory.file("out"), 16, 2);
+  uint64_t seen = 0;
+  options.use_trial = [&](const TrialRecord& record) { EXPECT_EQ(record.index, seen++); };
+  const CampaignSummary summary = run_campaign(options, synthetic_trial);
+  EXPECT_EQ(seen, summary.trials);
+  EXPECT_GT(summary.timing.trials_run, summary.trials);
 }
 
 TEST(CampaignRunner, RefusesToResumeADifferentCampaign) {

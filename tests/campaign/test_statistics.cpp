@@ -66,6 +66,26 @@ TEST(MeanConfidenceInterval, UsesStudentT) {
   EXPECT_THROW(mean_confidence_interval({1.0}, 0.95), std::invalid_argument);
 }
 
+// Fed one value at a time it gives the batch interval (the same mean, the spread to round-off),
+// also for values far from zero, where a sum of squares would cancel.
+TEST(MeanConfidenceInterval, RunningMeanEqualsTheBatchInterval) {
+  std::vector<double> values;
+  RunningMean running;
+  for (int i = 0; i < 1000; ++i) {
+    values.push_back(1e6 + std::sin(0.37 * i));
+    running.add(values.back());
+  }
+  const MeanInterval batch = mean_confidence_interval(values, 0.95);
+  const MeanInterval streamed = running.interval(0.95);
+  EXPECT_EQ(running.count(), 1000u);
+  EXPECT_EQ(streamed.mean, batch.mean);
+  EXPECT_NEAR(streamed.upper - streamed.mean, batch.upper - batch.mean,
+              1e-9 * (batch.upper - batch.mean));
+  RunningMean one;
+  one.add(1.0);
+  EXPECT_THROW(one.interval(0.95), std::invalid_argument);
+}
+
 TEST(SampleSize, HoeffdingMatchesClosedForm) {
   // ln(2/0.05) / (2 · 0.01²) = 18444.4
   EXPECT_EQ(hoeffding_sample_size(0.01, 0.95), 18445u);

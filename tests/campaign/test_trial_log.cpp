@@ -67,6 +67,28 @@ TEST(TrialLog, MalformedOrDuplicateLinesNameTheLine) {
   }
 }
 
+// The streaming reader hands records over in file order, cuts a half-written last line as the
+// whole-file reader does, and names a bad line.
+TEST(TrialLog, StreamsRecordsInFileOrder) {
+  testing::TempDir directory;
+  const std::string whole =
+      to_json(make_record(3, true)).dump() + "\n" + to_json(make_record(1, false)).dump() + "\n";
+  const std::string path =
+      directory.write("trials.jsonl", whole + to_json(make_record(2, true)).dump().substr(0, 9));
+  std::vector<uint64_t> order;
+  read_trial_log(path, [&](TrialRecord record) { order.push_back(record.index); });
+  EXPECT_EQ(order, (std::vector<uint64_t>{3, 1}));
+  EXPECT_EQ(read_text_file(path), whole);
+  const std::string bad = directory.write("bad.jsonl", whole + "[1]\n");
+  try {
+    read_trial_log(bad, [](TrialRecord) {});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), 3);
+    EXPECT_EQ(error.file(), bad);
+  }
+}
+
 // outcome.<name> verdicts say which way a trial ended: a false one is not a failure.
 TEST(TrialLog, OnlyRequirementsFailATrial) {
   TrialOutcome delivered;

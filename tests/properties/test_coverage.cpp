@@ -115,6 +115,12 @@ TrialRecord record(uint64_t index, const std::vector<CommandOutcome>& outcomes,
   return r;
 }
 
+Coverage tally(const std::vector<TrialRecord>& records, const PhaModel& model) {
+  CoverageTally tally(model);
+  for (const TrialRecord& record : records) tally.add(record);
+  return tally.coverage();
+}
+
 TEST(Coverage, CountsOutcomesPerFaultAndListsTheModelsOutcomesNeverSeen) {
   const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml");
   const CommandOutcome grasp{"WAM2-CLOSE", "empty", "both", 33.0, 1.0};
@@ -125,7 +131,7 @@ TEST(Coverage, CountsOutcomesPerFaultAndListsTheModelsOutcomesNeverSeen) {
                                       record(2, {grasp}, {"dropout", "glitch"})};
   records.push_back({});  // an errored trial: no outcomes, skipped
   records.back().index = 3;
-  const Coverage coverage = coverage_from_records(records, model);
+  const Coverage coverage = tally(records, model);
   EXPECT_EQ(coverage.trials, 3);
   EXPECT_EQ(coverage.fault_kinds, (std::vector<std::string>{"no fault", "dropout", "glitch"}));
 
@@ -161,7 +167,7 @@ TEST(Coverage, RefusesAnOutcomeNamingAModeTheModelDoesNotKnow) {
   const std::vector<TrialRecord> records = {
       record(7, {{"WAM2-CLOSE", "empty", "WAM3", 33.0, std::nullopt}}, {})};
   try {
-    coverage_from_records(records, model);
+    tally(records, model);
     FAIL() << "an unknown mode was accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("trial 7"), std::string::npos) << error.what();
@@ -194,8 +200,8 @@ TEST(Coverage, ACampaignWithoutStuckTrialsNeverExercisesWam1FailingToOpen) {
     const HandoverCampaign campaign(
         CampaignConfig::load(dir.write("campaign.yaml", campaign_text(scenarios))));
     std::vector<TrialRecord> records;
-    for (uint64_t i = 0; i < 3; ++i) records.push_back({i, campaign(i, ""), 0.0});
-    return coverage_from_records(records, model);
+    for (uint64_t i = 0; i < 3; ++i) records.push_back({i, campaign(i), 0.0});
+    return tally(records, model);
   };
   const Coverage without = coverage_of("[transfer, missed, slipped]");
   EXPECT_FALSE(exercised(without, "WAM1-OPEN", "both", "both")) << without.table();

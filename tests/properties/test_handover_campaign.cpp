@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
 
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
@@ -38,6 +41,13 @@ CampaignConfig config_from(const testing::TempDir& dir, std::string text) {
   return CampaignConfig::load(dir.write("campaign.yaml", text));
 }
 
+KeptFailures kept_of(const HandoverCampaign& campaign, const std::vector<TrialRecord>& records,
+                     KeptFailureCounts counts = {}) {
+  KeptFailures kept(campaign.config(), counts);
+  for (const TrialRecord& record : records) kept.add(record.index, record.outcome);
+  return kept;
+}
+
 TEST(HandoverCampaign, TrialsAreReproducibleFromTheirIndex) {
   testing::TempDir dir;
   const HandoverCampaign campaign(config_from(dir, campaign_text()));
@@ -57,8 +67,8 @@ TEST(HandoverCampaign, ALargeGlitchFailsAndShrinksToASmallerOne) {
       {{"object_mass_kg", 2.05}, {"fault.glitch_time_s", 40.0}, {"fault.glitch_magnitude_m", 0.0}});
   EXPECT_TRUE(nominal.outcome.verdicts.at("z.z_near_setpoint"));
   std::vector<TrialRecord> records;
-  for (uint64_t i = 0; i < 4; ++i) records.push_back({i, campaign(i, ""), 0.0});
-  const auto found = worst_counterexample(campaign, records, true);
+  for (uint64_t i = 0; i < 4; ++i) records.push_back({i, campaign(i), 0.0});
+  const auto found = worst_counterexample(campaign, kept_of(campaign, records), true);
   ASSERT_TRUE(found.has_value()) << "a 30 cm glitch must break a 10 cm bound";
   EXPECT_EQ(found->property, "z.z_near_setpoint");
   const double original = found->original.at("fault.glitch_magnitude_m");
@@ -86,11 +96,76 @@ TEST(HandoverCampaign, TiedFailuresRankByDistanceFromNominal) {
                        {"robustness", nlohmann::json::object()}};
     return TrialRecord{index, outcome, 0.0};
   };
-  const auto found =
-      worst_counterexample(campaign, {failing(0, 0.4), failing(1, 0.31), failing(2, 0.35)}, false);
+  const std::vector<TrialRecord> records = {failing(0, 0.4), failing(1, 0.31), failing(2, 0.35)};
+  const auto found = worst_counterexample(campaign, kept_of(campaign, records), false);
   ASSERT_TRUE(found.has_value());
   EXPECT_EQ(found->trial, 1u);
   EXPECT_FALSE(found->robustness.has_value());
+}
+
+// The kept failures are the K worst of each property and the N failing trials of lowest index,
+// whatever order the trials come in; a trial outside them when it arrives stays outside.
+TEST(HandoverCampaign, KeptFailuresAreTheWorstPerPropertyAndTheFirstInAnyOrder) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(config_from(dir, campaign_text()));
+  auto trial = [](uint64_t index, double margin_m) {
+    TrialOutcome outcome;
+    outcome.verdicts = {{"z.z_near_setpoint", margin_m >= 0.0}, {"outcome.unsafe", false}};
+    outcome.details = {{"scenario", "transfer"},
+                       {"parameters", TrialParameters{{"fault.glitch_magnitude_m", 0.1}}},
+                       {"robustness", {{"z.z_near_setpoint", margin_m}}}};
+    return TrialRecord{index, outcome, 0.0};
+  };
+  // Trials 0..19, failing when odd, with margins falling toward trial 10 and rising after it.
+  std::vector<TrialRecord> records;
+  for (uint64_t i = 0; i < 20; ++i)
+    records.push_back(trial(i, i % 2 ? -1.0 + 0.01 * std::abs(10.0 - i) : 0.5));
+  const KeptFailureCounts counts{.worst_per_property = 2, .first_failures = 3};
+  std::vector<TrialRecord> reversed(records.rbegin(), records.rend());
+  for (const auto& order : {records, reversed}) {
+    KeptFailures kept(campaign.config(), counts);
+    std::set<uint64_t> admitted;
+    for (const TrialRecord& r : order)
+      if (kept.add(r.index, r.outcome)) admitted.insert(r.index);
+    // Worst two: trials 9 and 11 (margin −0.99), 9 first by index; first three failures: 1, 3, 5.
+    const auto& worst = kept.worst().at("z.z_near_setpoint");
+    ASSERT_EQ(worst.size(), 2u);
+    EXPECT_EQ(worst[0].rank.trial, 9u);
+    EXPECT_EQ(worst[1].rank.trial, 11u);
+    EXPECT_EQ(kept.trials(), (std::set<uint64_t>{1, 3, 5, 9, 11}));
+    EXPECT_EQ(kept.failing_trials(), 10u);
+    EXPECT_EQ(kept.worst_of()->second.rank.trial, 9u);
+    // What was admitted on arrival covers what is kept at the end.
+    for (uint64_t t : kept.trials()) EXPECT_TRUE(admitted.count(t)) << t;
+  }
+  const KeptFailures all =
+      kept_of(campaign, records, {.worst_per_property = 0, .first_failures = {}});
+  EXPECT_EQ(all.trials().size(), 10u);
+  EXPECT_TRUE(all.worst().at("z.z_near_setpoint").empty());
+}
+
+// Traces are written only for trials that may stay kept, and pruning leaves exactly the kept
+// ones, reporting kept trials without a trace.
+TEST(HandoverCampaign, FailureTracesKeepOnlyTheKeptTrials) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(config_from(dir, campaign_text()));
+  const std::string directory = dir.file("failures");
+  FailureTraces traces(directory, campaign.config(),
+                       {.worst_per_property = 1, .first_failures = 1});
+  KeptFailures final_kept(campaign.config(), {.worst_per_property = 1, .first_failures = 1});
+  for (uint64_t i = 0; i < 4; ++i) {
+    const HandoverTrial run = campaign.run(i, campaign.draw_parameters(i));
+    traces.offer(i, run.outcome, run.run.trace);
+    final_kept.add(i, run.outcome);
+  }
+  ASSERT_GT(final_kept.failing_trials(), 0u) << "the campaign's 30 cm glitches must fail";
+  std::set<uint64_t> kept = final_kept.trials();
+  kept.insert(99);  // kept, but never run here
+  EXPECT_EQ(traces.prune(kept), std::vector<uint64_t>{99});
+  std::set<uint64_t> on_disk;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    on_disk.insert(std::stoull(entry.path().stem().string().substr(6)));
+  EXPECT_EQ(on_disk, final_kept.trials());
 }
 
 // The glitch's size is the only parameter drawn over a range; the bound's margin is smallest
@@ -196,7 +271,7 @@ TEST(HandoverCampaign, PropertyNamesCoverEveryReportedVerdict) {
   const HandoverCampaign campaign(config_from(dir, text));
   const std::vector<std::string> names = campaign.property_names();
   for (uint64_t trial = 0; trial < 4; ++trial)
-    for (const auto& [name, holds] : campaign(trial, "").verdicts)
+    for (const auto& [name, holds] : campaign(trial).verdicts)
       EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
   EXPECT_NE(std::find(names.begin(), names.end(), "task.aborts_a_stuck_transfer"), names.end());
 }
