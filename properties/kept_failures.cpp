@@ -48,15 +48,19 @@ bool KeptFailures::add(uint64_t trial, const TrialOutcome& outcome) {
   ++failing_trials_;
   bool kept = false;
   const std::string scenario = outcome.details.value("scenario", "");
+  // The lists hold at least the worst failure of each property, for the counterexample, even
+  // when no trace is kept for it.
+  const size_t listed = std::max<size_t>(counts_.worst_per_property, 1);
   for (const auto& [property, rank] : failures) {
     std::vector<Failure>& list = worst_[property];
     const auto place =
         std::upper_bound(list.begin(), list.end(), rank,
                          [](const FailureRank& r, const Failure& f) { return r < f.rank; });
-    if (static_cast<size_t>(place - list.begin()) >= counts_.worst_per_property) continue;
+    const size_t position = static_cast<size_t>(place - list.begin());
+    if (position >= listed) continue;
     list.insert(place, {rank, scenario});
-    if (list.size() > counts_.worst_per_property) list.pop_back();
-    kept = true;
+    if (list.size() > listed) list.pop_back();
+    if (position < counts_.worst_per_property) kept = true;
   }
   const size_t first = counts_.first_failures.value_or(std::numeric_limits<size_t>::max());
   if (first > 0 && (first_.size() < first || trial < *first_.rbegin())) {
@@ -81,7 +85,8 @@ std::optional<std::pair<std::string, KeptFailures::Failure>> KeptFailures::worst
 std::set<uint64_t> KeptFailures::trials() const {
   std::set<uint64_t> trials = first_;
   for (const auto& [name, list] : worst_)
-    for (const Failure& failure : list) trials.insert(failure.rank.trial);
+    for (size_t i = 0; i < std::min(list.size(), counts_.worst_per_property); ++i)
+      trials.insert(list[i].rank.trial);
   return trials;
 }
 

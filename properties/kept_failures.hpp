@@ -46,7 +46,8 @@ class KeptFailures {
   // it is among the kept ones now.
   bool add(uint64_t trial, const TrialOutcome& outcome);
 
-  // The kept failures of each failed property, worst first.
+  // The worst failures of each failed property, worst first: worst_per_property of them, or the
+  // worst one alone when that is 0 (its trace is then not kept).
   const std::map<std::string, std::vector<Failure>>& worst() const { return worst_; }
   // The worst failure of `property`, or of any property when it is empty.
   std::optional<std::pair<std::string, Failure>> worst_of(const std::string& property = "") const;

@@ -141,7 +141,12 @@ TEST(HandoverCampaign, KeptFailuresAreTheWorstPerPropertyAndTheFirstInAnyOrder) 
   const KeptFailures all =
       kept_of(campaign, records, {.worst_per_property = 0, .first_failures = {}});
   EXPECT_EQ(all.trials().size(), 10u);
-  EXPECT_TRUE(all.worst().at("z.z_near_setpoint").empty());
+  // With no trace per property the worst is still known, for the counterexample.
+  ASSERT_EQ(all.worst().at("z.z_near_setpoint").size(), 1u);
+  EXPECT_EQ(all.worst_of()->second.rank.trial, 9u);
+  const KeptFailures none =
+      kept_of(campaign, records, {.worst_per_property = 0, .first_failures = 0});
+  EXPECT_TRUE(none.trials().empty());
 }
 
 // Traces are written only for trials that may stay kept, and pruning leaves exactly the kept

@@ -25,6 +25,12 @@ add_test(NAME cli_requirements
     ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cli_requirements PROPERTIES LABELS unit)
 
+# Issue 24: failing traces bounded, failures.tsv complete, --keep-traces and failure_traces.
+add_test(NAME cli_failure_traces
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_failure_traces.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_failure_traces PROPERTIES LABELS unit)
+
 # simulate -> simulate --plant replay -> estimate -> check through the real CLI.
 add_test(NAME cli_replay_roundtrip
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_roundtrip.sh $<TARGET_FILE:handover>
