@@ -1,5 +1,6 @@
 #include "pha/discretisation.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,25 @@ BlockMatrix slice(const Eigen::MatrixXd& m, const std::vector<int>& rows,
   for (size_t r = 0; r < rows.size(); ++r)
     for (size_t c = 0; c < cols.size(); ++c) out(r, c) = m(rows[r], cols[c]);
   return out;
+}
+
+// Equal to round-off: the same sizes, every element within 1e-12 of the larger magnitude. The
+// axes of an isotropic model differ in the last bits only (one matrix exponential of all states).
+bool same_matrices(const std::vector<BlockMatrix>& a, const std::vector<BlockMatrix>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const BlockMatrix& x, const BlockMatrix& y) {
+                      if (x.rows() != y.rows() || x.cols() != y.cols()) return false;
+                      const double tolerance = 1e-12;
+                      return ((x - y).cwiseAbs().array() <=
+                              tolerance * x.cwiseAbs().cwiseMax(y.cwiseAbs()).array())
+                          .all();
+                    });
+}
+
+bool same_covariance_recursion(const StateBlock& a, const StateBlock& b) {
+  return same_matrices({a.C, a.R, a.initial_covariance}, {b.C, b.R, b.initial_covariance}) &&
+         same_matrices(a.Ad, b.Ad) && same_matrices(a.Qd, b.Qd) &&
+         same_matrices(a.reset_R, b.reset_R) && same_matrices(a.reset_Q, b.reset_Q);
 }
 
 }  // namespace
@@ -125,6 +145,10 @@ DiscreteModel discretise(const PhaModel& model) {
         block.reset_R[t] = slice(model.resets[t]->R, states, states);
         block.reset_Q[t] = slice(model.resets[t]->Q, states, states);
       }
+    for (size_t earlier = 0; earlier < discrete.blocks.size() && block.same_covariance_as < 0;
+         ++earlier)
+      if (same_covariance_recursion(block, discrete.blocks[earlier]))
+        block.same_covariance_as = static_cast<int>(earlier);
     discrete.blocks.push_back(std::move(block));
   }
   return discrete;

@@ -36,6 +36,10 @@ struct StateBlock {
   // Per transition from * modes + to with a reset: its R and Q on this block (empty otherwise).
   std::vector<BlockMatrix> reset_R;
   std::vector<BlockMatrix> reset_Q;
+  // An earlier block with the same C, R, prior covariance, Ad and Qd of every mode and reset R
+  // and Q of every transition, to round-off (the axes of an isotropic model), or −1: filtered
+  // alike, the two have the same covariance at every step until a moment match mixes in means.
+  int same_covariance_as = -1;
 };
 
 struct DiscreteModel {

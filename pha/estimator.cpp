@@ -198,22 +198,37 @@ void HybridEstimator::recover(Recovery reason,
 }
 
 double HybridEstimator::propagate(HybridGaussian& gaussian, int mode, double& fit) {
+  return fixed_size_blocks_ ? propagate_sized<2, 2>(gaussian, mode, fit)
+                            : propagate_sized<Eigen::Dynamic, Eigen::Dynamic>(gaussian, mode, fit);
+}
+
+template <int S, int P>
+double HybridEstimator::propagate_sized(HybridGaussian& gaussian, int mode, double& fit) {
   const size_t blocks = model_.blocks.size();
   double log_likelihood = 0.0, nis = 0.0;
   for (size_t b = 0; b < blocks; ++b) {
     const StateBlock& block = model_.blocks[b];
     BlockGaussian& g = gaussian.blocks[b];
-    const BlockVector& forcing = forcing_[mode * blocks + b];
+    const int twin = share_covariances_ ? block.same_covariance_as : -1;
+    kalman_predict_mean_sized<S, P>(g.mean, block.Ad[mode], forcing_[mode * blocks + b]);
+    if (twin < 0) {
+      kalman_predict_covariance_sized<S, P>(g.covariance, block.Ad[mode], block.Qd[mode]);
+      kalman_gain_sized<S, P>(g.covariance, block.C, block.R, gains_[b]);
+    }
+    const KalmanGain& gain = gains_[twin < 0 ? b : twin];
     double block_nis = 0.0;
-    if (fixed_size_blocks_) {
-      kalman_predict_sized<2, 2>(g, block.Ad[mode], forcing, block.Qd[mode]);
-      log_likelihood += kalman_update_sized<2, 2>(g, observation_[b], block.C, block.R, &block_nis);
+    if (gain.valid) {
+      log_likelihood +=
+          kalman_condition_mean_sized<S, P>(g.mean, observation_[b], block.C, gain, &block_nis);
+      if (twin < 0) g.covariance = gain.covariance;
     } else {
-      kalman_predict(g, block.Ad[mode], forcing, block.Qd[mode]);
-      log_likelihood += kalman_update(g, observation_[b], block.C, block.R, block_nis);
+      log_likelihood += -std::numeric_limits<double>::infinity();  // the Gaussian stays predicted
     }
     nis += block_nis;
-    covariance_lost_ = covariance_lost_ || !plausibly_positive_definite(g.covariance);
+    if (twin >= 0)
+      g.covariance = gaussian.blocks[twin].covariance;
+    else
+      covariance_lost_ = covariance_lost_ || !plausibly_positive_definite(g.covariance);
   }
   fit = fit_decay_ * fit + nis;
   best_log_likelihood_ = std::max(best_log_likelihood_, log_likelihood);

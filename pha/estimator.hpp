@@ -120,6 +120,9 @@ class HybridEstimator {
   // has none) with this step's input: x⁺ = R x + G u + r, P⁺ = R P Rᵀ + Q, block by block.
   void apply_reset(HybridGaussian& gaussian, int from, int to) const;
   bool has_reset(int from, int to) const { return model_.model.reset(from, to) != nullptr; }
+  // For estimators that never moment-match: blocks filtered alike (StateBlock::same_covariance_as)
+  // then hold equal covariances, so propagate() computes each such covariance once.
+  void share_equal_covariances() { share_covariances_ = true; }
   // Fills the estimate from hypotheses whose weights are normalised (they sum to 1).
   void summarise(std::span<const Hypothesis> hypotheses, double captured_mass);
 
@@ -138,12 +141,16 @@ class HybridEstimator {
   // The prior conditioned on `observation`, block by block.
   HybridGaussian condition_prior(const Eigen::Ref<const Eigen::VectorXd>& observation) const;
   Recovery diagnose() const;
+  template <int States, int Observations>
+  double propagate_sized(HybridGaussian& gaussian, int mode, double& fit);
   void recover(Recovery reason, const Eigen::Ref<const Eigen::VectorXd>& observation);
 
   bool fixed_size_blocks_;
-  double fit_decay_ = 0.9;                 // λ of the windowed NIS
-  std::vector<BlockVector> forcing_;       // per mode and block: Bd u + cd for this step
-  std::vector<BlockVector> reset_offset_;  // per transition and block: G u + r for this step
+  bool share_covariances_ = false;
+  std::array<KalmanGain, kMaxBlocks> gains_;  // scratch for propagate(): per block this step
+  double fit_decay_ = 0.9;                    // λ of the windowed NIS
+  std::vector<BlockVector> forcing_;          // per mode and block: Bd u + cd for this step
+  std::vector<BlockVector> reset_offset_;     // per transition and block: G u + r for this step
   std::array<BlockVector, kMaxBlocks> observation_;
   Eigen::VectorXd deviation_;  // scratch for summarise()
   // Per mode, the probability that the current command's outcome is still to come (filled by

@@ -24,6 +24,8 @@ KBestEstimator::KBestEstimator(const DiscreteModel& model, const KBestOptions& o
       merge_modulus_ *= modes;
     }
   }
+  // Without merging, blocks filtered alike keep equal covariances (the fast path shares them).
+  if (options.fixed_size_blocks && !merge_modulus_) share_equal_covariances();
   const size_t capacity = static_cast<size_t>(k_) * modes;
   hypotheses_.reserve(capacity);
   successors_.reserve(capacity);

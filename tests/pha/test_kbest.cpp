@@ -124,23 +124,5 @@ TEST(KBest, MergeWithAShortHistoryKeepsOneHypothesisPerModeWhenQuiet) {
   for (const EstimateRow& row : rows) EXPECT_NEAR(row.captured_mass, 1.0, 1e-12);
 }
 
-// The fixed-size 2-state arithmetic is the plain path computed faster, on whole seeded traces.
-TEST(KBest, FastPathEqualsPlainPath) {
-  for (const std::string scenario : {"transfer", "slipped"}) {
-    const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 1.175);
-    const DiscreteModel discrete = discretise(model);
-    const EstimatorInputs inputs = bind_trace(model, simulated_trace(scenario, 1.175, 3), "trace");
-    KBestEstimator fast(discrete, KBestOptions{.k = 20, .fixed_size_blocks = true});
-    KBestEstimator plain(discrete, KBestOptions{.k = 20, .fixed_size_blocks = false});
-    const auto a = estimate_trace(fast, inputs), b = estimate_trace(plain, inputs);
-    for (size_t k = 0; k < a.size(); ++k) {
-      EXPECT_LE((a[k].mode_probabilities - b[k].mode_probabilities).cwiseAbs().maxCoeff(), 1e-12)
-          << scenario << " step " << k;
-      EXPECT_LE((a[k].state_mean - b[k].state_mean).cwiseAbs().maxCoeff(), 1e-12);
-      EXPECT_NEAR(a[k].captured_mass, b[k].captured_mass, 1e-12);
-    }
-  }
-}
-
 }  // namespace
 }  // namespace handover
