@@ -254,8 +254,10 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
   e.hypotheses = 0;
   outcome_pending_.setZero();
   e.model_fit = std::numeric_limits<double>::infinity();
-  for (const Hypothesis& h : hypotheses) {
-    const double w = std::exp(h.log_weight);
+  weights_.resize(hypotheses.size());
+  for (size_t k = 0; k < hypotheses.size(); ++k) {
+    const Hypothesis& h = hypotheses[k];
+    const double w = weights_[k] = std::exp(h.log_weight);
     if (w == 0.0) continue;  // impossible states (IMM, GPB2) hold stale Gaussians
     ++e.hypotheses;
     e.model_fit = std::min(e.model_fit, h.fit);
@@ -269,8 +271,10 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
   }
   // Mixture covariance: Σ w (P + (m − m̄)(m − m̄)ᵀ), within blocks; the spread of means couples
   // blocks too, so the cross terms are filled from the means.
-  for (const Hypothesis& h : hypotheses) {
-    const double w = std::exp(h.log_weight);
+  const int n = static_cast<int>(deviation_.size());
+  for (size_t k = 0; k < hypotheses.size(); ++k) {
+    const Hypothesis& h = hypotheses[k];
+    const double w = weights_[k];
     if (w == 0.0) continue;
     Eigen::VectorXd& deviation = deviation_;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
@@ -281,7 +285,9 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
           e.state_covariance(states[i], states[j]) += w * h.gaussian.blocks[b].covariance(i, j);
       }
     }
-    e.state_covariance.noalias() += w * deviation * deviation.transpose();
+    // w (m − m̄)(m − m̄)ᵀ as Eigen's outer product computes it, without its generic call.
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) e.state_covariance(i, j) += deviation[j] * (w * deviation[i]);
   }
   for (int m = 0; m < outcome_pending_.size(); ++m)
     if (e.mode_probabilities[m] > 0.0) outcome_pending_[m] /= e.mode_probabilities[m];

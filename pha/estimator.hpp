@@ -123,6 +123,8 @@ class HybridEstimator {
   // For estimators that never moment-match: blocks filtered alike (StateBlock::same_covariance_as)
   // then hold equal covariances, so propagate() computes each such covariance once.
   void share_equal_covariances() { share_covariances_ = true; }
+  // Room for summarising this many hypotheses without allocating.
+  void reserve_summary(size_t hypotheses) { weights_.reserve(hypotheses); }
   // Fills the estimate from hypotheses whose weights are normalised (they sum to 1).
   void summarise(std::span<const Hypothesis> hypotheses, double captured_mass);
 
@@ -152,7 +154,8 @@ class HybridEstimator {
   std::vector<BlockVector> forcing_;          // per mode and block: Bd u + cd for this step
   std::vector<BlockVector> reset_offset_;     // per transition and block: G u + r for this step
   std::array<BlockVector, kMaxBlocks> observation_;
-  Eigen::VectorXd deviation_;  // scratch for summarise()
+  Eigen::VectorXd deviation_;    // scratch for summarise()
+  std::vector<double> weights_;  // scratch for summarise(): exp of each log weight
   // Per mode, the probability that the current command's outcome is still to come (filled by
   // summarise, zero after initialise): what a recovery must keep besides the marginals.
   Eigen::VectorXd outcome_pending_;

@@ -32,6 +32,7 @@ KBestEstimator::KBestEstimator(const DiscreteModel& model, const KBestOptions& o
   log_weights_.reserve(capacity);
   order_.reserve(capacity);
   components_.reserve(capacity);
+  reserve_summary(k_);
 }
 
 void KBestEstimator::do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& prior,
@@ -56,9 +57,12 @@ void KBestEstimator::do_step(int command) {
         model_.model, step, h.mode, h.pending, [&](int to, double probability, double pending) {
           const uint64_t recent =
               merge_modulus_ ? (h.recent_modes * modes + to) % merge_modulus_ : 0;
-          successors_.push_back(
-              {to, h.log_weight + std::log(probability), pending, h.gaussian, recent, h.fit});
-          apply_reset(successors_.back().gaussian, h.mode, to);
+          Hypothesis& s = successors_.emplace_back(h);  // one copy of the Gaussian, in place
+          s.mode = to;
+          s.log_weight += probability == 1.0 ? 0.0 : std::log(probability);
+          s.pending = pending;
+          s.recent_modes = recent;
+          apply_reset(s.gaussian, h.mode, to);
         });
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) {
@@ -123,10 +127,14 @@ void KBestEstimator::keep_best(double total_log_weight) {
   const size_t live = static_cast<size_t>(std::count_if(log_weights_.begin(), log_weights_.end(),
                                                         [](double w) { return std::isfinite(w); }));
   const size_t kept = std::min<size_t>(k_, std::max<size_t>(live, 1));
-  // Ties broken by index, so the kept set never depends on the sort's internals.
-  std::partial_sort(order_.begin(), order_.begin() + kept, order_.end(), [&](int a, int b) {
+  // Ties broken by index, so the kept set never depends on the sort's internals (and a select
+  // then a sort of the kept gives what a partial sort would).
+  const auto heavier = [&](int a, int b) {
     return log_weights_[a] != log_weights_[b] ? log_weights_[a] > log_weights_[b] : a < b;
-  });
+  };
+  if (kept < order_.size())
+    std::nth_element(order_.begin(), order_.begin() + kept, order_.end(), heavier);
+  std::sort(order_.begin(), order_.begin() + kept, heavier);
   hypotheses_.clear();
   for (size_t i = 0; i < kept; ++i) hypotheses_.push_back(successors_[order_[i]]);
   for (size_t i = 0; i < kept; ++i) log_weights_[i] = hypotheses_[i].log_weight;
