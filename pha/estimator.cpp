@@ -92,6 +92,7 @@ HybridEstimator::HybridEstimator(const DiscreteModel& model, bool fixed_size_blo
       windowed_nis_threshold(model.model.observation_size(), model.model.validity.window_steps,
                              model.model.validity.false_alarm_probability);
   deviation_ = Eigen::VectorXd::Zero(n);
+  weighted_deviation_ = deviation_;
   outcome_pending_ = Eigen::VectorXd::Zero(model.model.mode_count());
   previous_mode_probabilities_ = outcome_pending_;
   previous_outcome_pending_ = outcome_pending_;
@@ -270,7 +271,8 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
     }
   }
   // Mixture covariance: Σ w (P + (m − m̄)(m − m̄)ᵀ), within blocks; the spread of means couples
-  // blocks too, so the cross terms are filled from the means.
+  // blocks too, so the cross terms are filled from the means. Summed in the lower triangle, then
+  // mirrored: the result is symmetric to the bit.
   const int n = static_cast<int>(deviation_.size());
   for (size_t k = 0; k < hypotheses.size(); ++k) {
     const Hypothesis& h = hypotheses[k];
@@ -282,13 +284,16 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
       for (size_t i = 0; i < states.size(); ++i) {
         deviation[states[i]] = h.gaussian.blocks[b].mean[i] - e.state_mean[states[i]];
         for (size_t j = 0; j < states.size(); ++j)
-          e.state_covariance(states[i], states[j]) += w * h.gaussian.blocks[b].covariance(i, j);
+          if (states[i] >= states[j])
+            e.state_covariance(states[i], states[j]) += w * h.gaussian.blocks[b].covariance(i, j);
       }
     }
-    // w (m − m̄)(m − m̄)ᵀ as Eigen's outer product computes it, without its generic call.
+    weighted_deviation_ = w * deviation;
     for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) e.state_covariance(i, j) += deviation[j] * (w * deviation[i]);
+      e.state_covariance.col(j).tail(n - j) += deviation[j] * weighted_deviation_.tail(n - j);
   }
+  for (int j = 1; j < n; ++j)
+    for (int i = 0; i < j; ++i) e.state_covariance(i, j) = e.state_covariance(j, i);
   for (int m = 0; m < outcome_pending_.size(); ++m)
     if (e.mode_probabilities[m] > 0.0) outcome_pending_[m] /= e.mode_probabilities[m];
   e.mode_probabilities.maxCoeff(&e.map_mode);

@@ -154,7 +154,7 @@ class HybridEstimator {
   std::vector<BlockVector> forcing_;          // per mode and block: Bd u + cd for this step
   std::vector<BlockVector> reset_offset_;     // per transition and block: G u + r for this step
   std::array<BlockVector, kMaxBlocks> observation_;
-  Eigen::VectorXd deviation_;    // scratch for summarise()
+  Eigen::VectorXd deviation_, weighted_deviation_;  // scratch for summarise()
   std::vector<double> weights_;  // scratch for summarise(): exp of each log weight
   // Per mode, the probability that the current command's outcome is still to come (filled by
   // summarise, zero after initialise): what a recovery must keep besides the marginals.
