@@ -48,22 +48,41 @@ void KBestEstimator::do_initialise(const HybridGaussian& gaussian, const Eigen::
   keep_best(log_sum_exp(log_weights_.data(), log_weights_.size()));
 }
 
+// True when every hypothesis has one successor, in its own mode with probability 1 (a quiet step):
+// the hypotheses can then be advanced in place instead of copied.
+bool KBestEstimator::each_stays(const StepCommand& step) const {
+  for (const Hypothesis& h : hypotheses_) {
+    int successors = 0;
+    bool stays = true;
+    visit_carried_successors(model_.model, step, h.mode, h.pending,
+                             [&](int to, double probability, double) {
+                               ++successors;
+                               stays = stays && to == h.mode && probability == 1.0;
+                             });
+    if (successors != 1 || !stays) return false;
+  }
+  return true;
+}
+
 void KBestEstimator::do_step(int command) {
   const StepCommand step = clock_.advance(command);
   const uint64_t modes = static_cast<uint64_t>(model_.model.mode_count());
+  const bool in_place = each_stays(step);
   successors_.clear();
-  for (const Hypothesis& h : hypotheses_)
+  for (Hypothesis& h : hypotheses_) {
+    const int from = h.mode;
+    const uint64_t recent_modes = h.recent_modes;
     visit_carried_successors(
-        model_.model, step, h.mode, h.pending, [&](int to, double probability, double pending) {
-          const uint64_t recent =
-              merge_modulus_ ? (h.recent_modes * modes + to) % merge_modulus_ : 0;
-          Hypothesis& s = successors_.emplace_back(h);  // one copy of the Gaussian, in place
+        model_.model, step, from, h.pending, [&](int to, double probability, double pending) {
+          Hypothesis& s = in_place ? h : successors_.emplace_back(h);  // at most one copy
           s.mode = to;
           s.log_weight += probability == 1.0 ? 0.0 : std::log(probability);
           s.pending = pending;
-          s.recent_modes = recent;
-          apply_reset(s.gaussian, h.mode, to);
+          s.recent_modes = merge_modulus_ ? (recent_modes * modes + to) % merge_modulus_ : 0;
+          apply_reset(s.gaussian, from, to);
         });
+  }
+  if (in_place) hypotheses_.swap(successors_);
   log_weights_.resize(successors_.size());
   for (size_t i = 0; i < successors_.size(); ++i) {
     Hypothesis& s = successors_[i];
@@ -122,21 +141,23 @@ void KBestEstimator::merge_shared_histories() {
 // Keeps the k heaviest successors of nonzero weight, renormalised; the captured mass is their
 // share of `total_log_weight`, the weight of all successors.
 void KBestEstimator::keep_best(double total_log_weight) {
-  order_.resize(successors_.size());
-  std::iota(order_.begin(), order_.end(), 0);
   const size_t live = static_cast<size_t>(std::count_if(log_weights_.begin(), log_weights_.end(),
                                                         [](double w) { return std::isfinite(w); }));
   const size_t kept = std::min<size_t>(k_, std::max<size_t>(live, 1));
-  // Ties broken by index, so the kept set never depends on the sort's internals (and a select
-  // then a sort of the kept gives what a partial sort would).
-  const auto heavier = [&](int a, int b) {
-    return log_weights_[a] != log_weights_[b] ? log_weights_[a] > log_weights_[b] : a < b;
-  };
-  if (kept < order_.size())
+  if (kept == successors_.size()) {
+    hypotheses_.swap(successors_);  // all kept: no selection, no copy, in successor order
+  } else {
+    // Ties broken by index, so the kept set never depends on the sort's internals.
+    const auto heavier = [&](int a, int b) {
+      return log_weights_[a] != log_weights_[b] ? log_weights_[a] > log_weights_[b] : a < b;
+    };
+    order_.resize(successors_.size());
+    std::iota(order_.begin(), order_.end(), 0);
     std::nth_element(order_.begin(), order_.begin() + kept, order_.end(), heavier);
-  std::sort(order_.begin(), order_.begin() + kept, heavier);
-  hypotheses_.clear();
-  for (size_t i = 0; i < kept; ++i) hypotheses_.push_back(successors_[order_[i]]);
+    std::sort(order_.begin(), order_.begin() + kept, heavier);
+    hypotheses_.clear();
+    for (size_t i = 0; i < kept; ++i) hypotheses_.push_back(successors_[order_[i]]);
+  }
   for (size_t i = 0; i < kept; ++i) log_weights_[i] = hypotheses_[i].log_weight;
   const double kept_total = log_sum_exp(log_weights_.data(), kept);
   for (Hypothesis& h : hypotheses_) h.log_weight -= kept_total;

@@ -28,6 +28,7 @@ class KBestEstimator final : public HybridEstimator {
   void do_initialise(const HybridGaussian& gaussian, const Eigen::VectorXd& mode_probabilities,
                      const Eigen::VectorXd& outcome_pending) override;
   void do_step(int command) override;
+  bool each_stays(const StepCommand& step) const;
   void merge_shared_histories();
   void keep_best(double total_log_weight);
 
