@@ -1,5 +1,5 @@
-// Estimator speed: one k-best step (goal for k = 20: ≤ 5 µs on one core), one Kalman update,
-// one discretisation, and Fig. 14 with 100 trials.
+// Estimator speed: one k-best step (goal for k = 20: ≤ 1.5 µs on one core), one step of every
+// bounded estimator, one Kalman update, one discretisation, and Fig. 14 with 100 trials.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -20,12 +20,16 @@ EstimatorInputs transfer_inputs(const PhaModel& model) {
   return bind_trace(model, simulate(plant, task, {2.05, 1, 0}, 0.1), "bench");
 }
 
-// Steps over a whole transfer trace, so quiet steps and command windows are both counted.
-void BM_KBestStep(benchmark::State& state) {
-  const PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05);
-  const DiscreteModel discrete = discretise(model);
-  const EstimatorInputs inputs = transfer_inputs(model);
-  KBestEstimator estimator(discrete, KBestOptions{.k = static_cast<int>(state.range(0))});
+// The shipped model, discretised, and a transfer trace to step over.
+struct TransferCase {
+  PhaModel model = PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05);
+  DiscreteModel discrete = discretise(model);
+  EstimatorInputs inputs = transfer_inputs(model);
+};
+
+// Steps over the whole trace, again and again, so quiet steps and command windows are both
+// counted.
+void step_over(benchmark::State& state, HybridEstimator& estimator, const EstimatorInputs& inputs) {
   estimator.initialise(inputs.observations.col(0));
   const long steps = inputs.observations.cols();
   long k = 1;
@@ -43,7 +47,24 @@ void BM_KBestStep(benchmark::State& state) {
     ++k;
   }
 }
+
+void BM_KBestStep(benchmark::State& state) {
+  const TransferCase transfer;
+  KBestEstimator estimator(transfer.discrete, KBestOptions{.k = static_cast<int>(state.range(0))});
+  step_over(state, estimator, transfer.inputs);
+}
 BENCHMARK(BM_KBestStep)->Arg(1)->Arg(5)->Arg(20)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+// Every estimator with a bounded step, as make_estimator builds it by default (k = 20).
+void BM_EstimatorStep(benchmark::State& state, const char* name) {
+  const TransferCase transfer;
+  const auto estimator = make_estimator(name, transfer.discrete);
+  step_over(state, *estimator, transfer.inputs);
+}
+BENCHMARK_CAPTURE(BM_EstimatorStep, kbest, "kbest")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EstimatorStep, kbest_merge, "kbest-merge")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EstimatorStep, imm, "imm")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EstimatorStep, gpb2, "gpb2")->Unit(benchmark::kMicrosecond);
 
 void BM_KalmanUpdateOneAxis(benchmark::State& state) {
   const DiscreteModel discrete = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
