@@ -92,6 +92,7 @@ HybridEstimator::HybridEstimator(const DiscreteModel& model, bool fixed_size_blo
       windowed_nis_threshold(model.model.observation_size(), model.model.validity.window_steps,
                              model.model.validity.false_alarm_probability);
   deviation_ = Eigen::VectorXd::Zero(n);
+  weighted_deviation_ = deviation_;
   outcome_pending_ = Eigen::VectorXd::Zero(model.model.mode_count());
   previous_mode_probabilities_ = outcome_pending_;
   previous_outcome_pending_ = outcome_pending_;
@@ -198,22 +199,37 @@ void HybridEstimator::recover(Recovery reason,
 }
 
 double HybridEstimator::propagate(HybridGaussian& gaussian, int mode, double& fit) {
+  return fixed_size_blocks_ ? propagate_sized<2, 2>(gaussian, mode, fit)
+                            : propagate_sized<Eigen::Dynamic, Eigen::Dynamic>(gaussian, mode, fit);
+}
+
+template <int S, int P>
+double HybridEstimator::propagate_sized(HybridGaussian& gaussian, int mode, double& fit) {
   const size_t blocks = model_.blocks.size();
   double log_likelihood = 0.0, nis = 0.0;
   for (size_t b = 0; b < blocks; ++b) {
     const StateBlock& block = model_.blocks[b];
     BlockGaussian& g = gaussian.blocks[b];
-    const BlockVector& forcing = forcing_[mode * blocks + b];
+    const int twin = share_covariances_ ? block.same_covariance_as : -1;
+    kalman_predict_mean_sized<S, P>(g.mean, block.Ad[mode], forcing_[mode * blocks + b]);
+    if (twin < 0) {
+      kalman_predict_covariance_sized<S, P>(g.covariance, block.Ad[mode], block.Qd[mode]);
+      kalman_gain_sized<S, P>(g.covariance, block.C, block.R, gains_[b]);
+    }
+    const KalmanGain& gain = gains_[twin < 0 ? b : twin];
     double block_nis = 0.0;
-    if (fixed_size_blocks_) {
-      kalman_predict_sized<2, 2>(g, block.Ad[mode], forcing, block.Qd[mode]);
-      log_likelihood += kalman_update_sized<2, 2>(g, observation_[b], block.C, block.R, &block_nis);
+    if (gain.valid) {
+      log_likelihood +=
+          kalman_condition_mean_sized<S, P>(g.mean, observation_[b], block.C, gain, &block_nis);
+      if (twin < 0) g.covariance = gain.covariance;
     } else {
-      kalman_predict(g, block.Ad[mode], forcing, block.Qd[mode]);
-      log_likelihood += kalman_update(g, observation_[b], block.C, block.R, block_nis);
+      log_likelihood += -std::numeric_limits<double>::infinity();  // the Gaussian stays predicted
     }
     nis += block_nis;
-    covariance_lost_ = covariance_lost_ || !plausibly_positive_definite(g.covariance);
+    if (twin >= 0)
+      g.covariance = gaussian.blocks[twin].covariance;
+    else
+      covariance_lost_ = covariance_lost_ || !plausibly_positive_definite(g.covariance);
   }
   fit = fit_decay_ * fit + nis;
   best_log_likelihood_ = std::max(best_log_likelihood_, log_likelihood);
@@ -239,8 +255,10 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
   e.hypotheses = 0;
   outcome_pending_.setZero();
   e.model_fit = std::numeric_limits<double>::infinity();
-  for (const Hypothesis& h : hypotheses) {
-    const double w = std::exp(h.log_weight);
+  weights_.resize(hypotheses.size());
+  for (size_t k = 0; k < hypotheses.size(); ++k) {
+    const Hypothesis& h = hypotheses[k];
+    const double w = weights_[k] = std::exp(h.log_weight);
     if (w == 0.0) continue;  // impossible states (IMM, GPB2) hold stale Gaussians
     ++e.hypotheses;
     e.model_fit = std::min(e.model_fit, h.fit);
@@ -253,9 +271,12 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
     }
   }
   // Mixture covariance: Σ w (P + (m − m̄)(m − m̄)ᵀ), within blocks; the spread of means couples
-  // blocks too, so the cross terms are filled from the means.
-  for (const Hypothesis& h : hypotheses) {
-    const double w = std::exp(h.log_weight);
+  // blocks too, so the cross terms are filled from the means. Summed in the lower triangle, then
+  // mirrored: the result is symmetric to the bit.
+  const int n = static_cast<int>(deviation_.size());
+  for (size_t k = 0; k < hypotheses.size(); ++k) {
+    const Hypothesis& h = hypotheses[k];
+    const double w = weights_[k];
     if (w == 0.0) continue;
     Eigen::VectorXd& deviation = deviation_;
     for (size_t b = 0; b < model_.blocks.size(); ++b) {
@@ -263,11 +284,16 @@ void HybridEstimator::summarise(std::span<const Hypothesis> hypotheses, double c
       for (size_t i = 0; i < states.size(); ++i) {
         deviation[states[i]] = h.gaussian.blocks[b].mean[i] - e.state_mean[states[i]];
         for (size_t j = 0; j < states.size(); ++j)
-          e.state_covariance(states[i], states[j]) += w * h.gaussian.blocks[b].covariance(i, j);
+          if (states[i] >= states[j])
+            e.state_covariance(states[i], states[j]) += w * h.gaussian.blocks[b].covariance(i, j);
       }
     }
-    e.state_covariance.noalias() += w * deviation * deviation.transpose();
+    weighted_deviation_ = w * deviation;
+    for (int j = 0; j < n; ++j)
+      e.state_covariance.col(j).tail(n - j) += deviation[j] * weighted_deviation_.tail(n - j);
   }
+  for (int j = 1; j < n; ++j)
+    for (int i = 0; i < j; ++i) e.state_covariance(i, j) = e.state_covariance(j, i);
   for (int m = 0; m < outcome_pending_.size(); ++m)
     if (e.mode_probabilities[m] > 0.0) outcome_pending_[m] /= e.mode_probabilities[m];
   e.mode_probabilities.maxCoeff(&e.map_mode);
