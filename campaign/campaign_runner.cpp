@@ -83,7 +83,9 @@ void prepare_output_directory(const CampaignOptions& options) {
                      "no campaign.json beside it, so it cannot be matched to this campaign "
                      "(choose another output directory or delete this one)");
   } else {
-    write_json_atomically(campaign_path, {{"fingerprint", options.fingerprint}});
+    nlohmann::json campaign = {{"fingerprint", options.fingerprint}};
+    if (!options.description.is_null()) campaign["campaign"] = options.description;
+    write_json_atomically(campaign_path, campaign);
   }
   fs::remove(directory / "summary.json");
   fs::remove(directory / "timing.json");

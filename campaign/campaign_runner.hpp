@@ -42,6 +42,9 @@ struct CampaignOptions {
   std::string output_directory = "out";
   // Identifies the campaign (say, a hash of its configuration and seed); required.
   std::string fingerprint;
+  // What the campaign is, for readers of campaign.json (handover diff): written with the
+  // fingerprint when the directory is new.
+  nlohmann::json description;
   int threads = 0;  // 0: as many as oneTBB sees (per process, under MPI)
   double confidence = 0.95;
 

@@ -123,6 +123,91 @@ MeanInterval RunningMean::interval(double confidence) const {
                             confidence);
 }
 
+ProbabilityInterval newcombe_difference_interval(uint64_t successes_a, uint64_t trials_a,
+                                                 uint64_t successes_b, uint64_t trials_b,
+                                                 double confidence) {
+  const ProbabilityInterval a = wilson_interval(successes_a, trials_a, confidence);
+  const ProbabilityInterval b = wilson_interval(successes_b, trials_b, confidence);
+  const double pa = static_cast<double>(successes_a) / trials_a;
+  const double pb = static_cast<double>(successes_b) / trials_b;
+  const double difference = pb - pa;
+  return {difference - std::hypot(pb - b.lower, a.upper - pa),
+          difference + std::hypot(b.upper - pb, pa - a.lower)};
+}
+
+double fisher_exact_p_worse(uint64_t successes_a, uint64_t trials_a, uint64_t successes_b,
+                            uint64_t trials_b) {
+  check_counts(successes_a, trials_a);
+  check_counts(successes_b, trials_b);
+  // B's successes given the total are hypergeometric: k of the K successes fall in B's n_b of
+  // the N trials. The lower tail, summed in logs from its largest term down.
+  const double N = static_cast<double>(trials_a + trials_b);
+  const double K = static_cast<double>(successes_a + successes_b);
+  const double n = static_cast<double>(trials_b);
+  auto log_pmf = [&](double k) {
+    return std::lgamma(K + 1) - std::lgamma(k + 1) - std::lgamma(K - k + 1) +
+           std::lgamma(N - K + 1) - std::lgamma(n - k + 1) - std::lgamma(N - K - n + k + 1) -
+           (std::lgamma(N + 1) - std::lgamma(n + 1) - std::lgamma(N - n + 1));
+  };
+  const double lowest = std::max(0.0, n - (N - K));
+  double p = 0.0;
+  for (double k = static_cast<double>(successes_b); k >= lowest; k -= 1.0) {
+    const double term = std::exp(log_pmf(k));
+    p += term;
+    if (term < 1e-17 * p) break;  // the tail left is negligible: terms fall geometrically here
+  }
+  return std::min(p, 1.0);
+}
+
+WelchComparison welch_comparison(const std::vector<double>& a, const std::vector<double>& b,
+                                 double confidence) {
+  check_confidence(confidence);
+  if (a.size() < 2 || b.size() < 2)
+    throw std::invalid_argument("a two-sample comparison needs at least two values on each side");
+  auto moments = [](const std::vector<double>& v) {
+    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    double squares = 0.0;
+    for (double x : v) squares += (x - mean) * (x - mean);
+    return std::pair{mean,
+                     squares / static_cast<double>(v.size() - 1) / static_cast<double>(v.size())};
+  };
+  const auto [mean_a, se2_a] = moments(a);
+  const auto [mean_b, se2_b] = moments(b);
+  WelchComparison result;
+  result.difference = mean_b - mean_a;
+  const double se2 = se2_a + se2_b;
+  if (se2 == 0.0) {
+    result.lower = result.upper = result.difference;
+    result.p_larger = result.difference > 0.0 ? 0.0 : 1.0;
+    return result;
+  }
+  // Welch-Satterthwaite degrees of freedom.
+  const double dof = se2 * se2 /
+                     (se2_a * se2_a / static_cast<double>(a.size() - 1) +
+                      se2_b * se2_b / static_cast<double>(b.size() - 1));
+  const boost::math::students_t t(dof);
+  const double half = boost::math::quantile(t, 0.5 + 0.5 * confidence) * std::sqrt(se2);
+  result.lower = result.difference - half;
+  result.upper = result.difference + half;
+  result.p_larger =
+      boost::math::cdf(boost::math::complement(t, result.difference / std::sqrt(se2)));
+  return result;
+}
+
+std::vector<bool> holm_rejections(const std::vector<double>& p_values, double alpha) {
+  std::vector<size_t> order(p_values.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t i, size_t j) { return p_values[i] < p_values[j]; });
+  std::vector<bool> rejected(p_values.size(), false);
+  const double m = static_cast<double>(p_values.size());
+  for (size_t rank = 0; rank < order.size(); ++rank) {
+    if (p_values[order[rank]] > alpha / (m - static_cast<double>(rank))) break;
+    rejected[order[rank]] = true;
+  }
+  return rejected;
+}
+
 uint64_t hoeffding_sample_size(double half_width, double confidence) {
   check_confidence(confidence);
   check_half_width(half_width);

@@ -52,6 +52,32 @@ class RunningMean {
 // Student-t interval assumes normal means and, with few values, can reach outside it.
 MeanInterval clip_to_support(MeanInterval interval, double low, double high);
 
+// Two campaigns' success probabilities, A's s_a of n_a and B's s_b of n_b: an interval for
+// p_b − p_a at `confidence` (Newcombe's hybrid score interval from the two Wilson intervals,
+// Statistics in Medicine 17, 1998, method 10; good coverage also near 0 and 1).
+ProbabilityInterval newcombe_difference_interval(uint64_t successes_a, uint64_t trials_a,
+                                                 uint64_t successes_b, uint64_t trials_b,
+                                                 double confidence);
+
+// Fisher's exact test, one-sided: the probability, given the total successes, that B has at
+// most s_b of them (small: B is worse than A). Swap A and B for "B is better".
+double fisher_exact_p_worse(uint64_t successes_a, uint64_t trials_a, uint64_t successes_b,
+                            uint64_t trials_b);
+
+// Welch's two-sample comparison of means (unequal variances): an interval for mean_b − mean_a at
+// `confidence` and the one-sided p-value of mean_b > mean_a (small: B's values are larger).
+struct WelchComparison {
+  double difference = 0.0;
+  double lower = 0.0, upper = 0.0;
+  double p_larger = 1.0;
+};
+WelchComparison welch_comparison(const std::vector<double>& a, const std::vector<double>& b,
+                                 double confidence);
+
+// Holm's step-down procedure: which of the p-values are rejected with the family-wise error
+// rate at most `alpha`.
+std::vector<bool> holm_rejections(const std::vector<double>& p_values, double alpha);
+
 // Trials so that P(|p̂ - p| > ε) ≤ δ for every p, by Chernoff-Hoeffding:
 // n = ⌈ln(2/δ) / (2ε²)⌉ with δ = 1 - confidence.
 uint64_t hoeffding_sample_size(double half_width, double confidence);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -249,6 +250,46 @@ void ConfigMap::reject_unknown_keys() const {
       }
     throw InputError(*file_, line_of(entry.first), field(key), "unknown key" + suggestion);
   }
+}
+
+namespace {
+
+void append_canonical(const YAML::Node& node, std::string& out) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      std::map<std::string, YAML::Node> entries;
+      for (const auto& entry : node) entries.emplace(entry.first.Scalar(), entry.second);
+      out += '{';
+      for (const auto& [key, value] : entries) {
+        out += '"' + key + "\":";
+        append_canonical(value, out);
+        out += ',';
+      }
+      out += '}';
+      return;
+    }
+    case YAML::NodeType::Sequence:
+      out += '[';
+      for (const YAML::Node& item : node) {
+        append_canonical(item, out);
+        out += ',';
+      }
+      out += ']';
+      return;
+    case YAML::NodeType::Scalar:
+      out += '"' + node.Scalar() + '"';
+      return;
+    default:
+      out += '~';
+  }
+}
+
+}  // namespace
+
+std::string canonical_yaml(const YAML::Node& node) {
+  std::string out;
+  append_canonical(node, out);
+  return out;
 }
 
 }  // namespace handover

@@ -72,4 +72,8 @@ class ConfigMap {
   mutable std::set<std::string> used_;
 };
 
+// The parsed content of a YAML document as one line: maps with their keys sorted, sequences,
+// scalars quoted; comments, layout and key order do not show (what identifies a config).
+std::string canonical_yaml(const YAML::Node& node);
+
 }  // namespace handover

@@ -20,38 +20,6 @@
 namespace handover {
 namespace {
 
-// The parsed content of a YAML document as one line: maps with their keys sorted, sequences,
-// scalars quoted; comments, layout and key order do not show.
-void canonical_yaml(const YAML::Node& node, std::string& out) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map: {
-      std::map<std::string, YAML::Node> entries;
-      for (const auto& entry : node) entries.emplace(entry.first.Scalar(), entry.second);
-      out += '{';
-      for (const auto& [key, value] : entries) {
-        out += '"' + key + "\":";
-        canonical_yaml(value, out);
-        out += ',';
-      }
-      out += '}';
-      return;
-    }
-    case YAML::NodeType::Sequence:
-      out += '[';
-      for (const YAML::Node& item : node) {
-        canonical_yaml(item, out);
-        out += ',';
-      }
-      out += ']';
-      return;
-    case YAML::NodeType::Scalar:
-      out += '"' + node.Scalar() + '"';
-      return;
-    default:
-      out += '~';
-  }
-}
-
 // What a campaign file says its trials are: its canonical content without `requirements` and
 // `failure_traces`, which judge the trials or choose what to keep of them but do not change them
 // (so new thresholds reuse the trials already run).
@@ -59,9 +27,7 @@ std::string trial_content(const std::string& text) {
   YAML::Node root = YAML::Load(text);
   root.remove("requirements");
   root.remove("failure_traces");
-  std::string out;
-  canonical_yaml(root, out);
-  return out;
+  return canonical_yaml(root);
 }
 
 // Every way a task ends, one indicator each.
@@ -252,6 +218,7 @@ CampaignOptions HandoverCampaign::runner_options(const std::string& output_direc
   // a comment or a re-indented line does not.
   options.fingerprint = config_.name + "/" + std::to_string(config_.seed) + "/" +
                         std::to_string(std::hash<std::string>{}(trial_content(config_.text)));
+  options.description = {{"file", config_.file}, {"text", config_.text}};
   options.threads = threads;
   options.confidence = config_.confidence;
   options.trials = config_.trials;

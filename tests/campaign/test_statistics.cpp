@@ -86,6 +86,41 @@ TEST(MeanConfidenceInterval, RunningMeanEqualsTheBatchInterval) {
   EXPECT_THROW(one.interval(0.95), std::invalid_argument);
 }
 
+// Fisher's tea-tasting table [[3, 1], [1, 3]]: one-sided p = (C(4,0)C(4,4) + C(4,1)C(4,3)) /
+// C(8,4).
+TEST(TwoProportions, FisherExactMatchesTheHypergeometricTail) {
+  EXPECT_NEAR(fisher_exact_p_worse(3, 4, 1, 4), 17.0 / 70.0, 1e-12);
+  EXPECT_NEAR(fisher_exact_p_worse(1, 4, 3, 4), 69.0 / 70.0, 1e-12);  // the other tail, and 1/70
+  EXPECT_NEAR(fisher_exact_p_worse(200, 200, 200, 200), 1.0, 1e-12);
+  // All of B's successes at the lowest count the margins allow: the tail is one term.
+  EXPECT_NEAR(fisher_exact_p_worse(4, 4, 0, 4), 1.0 / 70.0, 1e-12);
+  EXPECT_LT(fisher_exact_p_worse(9900, 10000, 9800, 10000), 1e-5);
+}
+
+// Newcombe (1998), Table II, example (a): 56/70 against 48/80, method 10: 0.0524 to 0.3339.
+TEST(TwoProportions, NewcombeIntervalMatchesThePublishedExample) {
+  const ProbabilityInterval d = newcombe_difference_interval(48, 80, 56, 70, 0.95);
+  EXPECT_NEAR(d.lower, 0.0524, 5e-5);
+  EXPECT_NEAR(d.upper, 0.3339, 5e-5);
+}
+
+// Two samples of 4: means 2.5 and 6.5, variances 5/3 each, so se = √(5/6), dof = 6,
+// t(0.975; 6) = 2.446912, and t = 4/√(5/6) = 4.38178 has upper tail 0.0023296 at 6 dof.
+TEST(TwoSamples, WelchMatchesTheClosedForm) {
+  const WelchComparison w = welch_comparison({1, 2, 3, 4}, {5, 6, 7, 8}, 0.95);
+  EXPECT_DOUBLE_EQ(w.difference, 4.0);
+  EXPECT_NEAR(w.upper - w.difference, 2.446912 * std::sqrt(5.0 / 6.0), 1e-6);
+  EXPECT_NEAR(w.p_larger, 0.0023296, 1e-6);
+  EXPECT_NEAR(welch_comparison({5, 6, 7, 8}, {1, 2, 3, 4}, 0.95).p_larger, 1.0 - 0.0023296, 1e-6);
+}
+
+TEST(MultipleTesting, HolmStepsDown) {
+  // α = 0.05 over 4: 0.01 ≤ 0.0125, 0.015 ≤ 0.0167, 0.03 > 0.025 stops.
+  EXPECT_EQ(holm_rejections({0.03, 0.01, 0.2, 0.015}, 0.05),
+            (std::vector<bool>{false, true, false, true}));
+  EXPECT_EQ(holm_rejections({0.04, 0.04}, 0.05), (std::vector<bool>{false, false}));
+}
+
 TEST(SampleSize, HoeffdingMatchesClosedForm) {
   // ln(2/0.05) / (2 · 0.01²) = 18444.4
   EXPECT_EQ(hoeffding_sample_size(0.01, 0.95), 18445u);

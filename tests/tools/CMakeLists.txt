@@ -31,6 +31,12 @@ add_test(NAME cli_failure_traces
     ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(cli_failure_traces PROPERTIES LABELS unit)
 
+# Issue 21: handover diff as a regression gate: seed-only pass, mis-set noise fails, refusals.
+add_test(NAME cli_diff
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_diff.sh $<TARGET_FILE:handover>
+    ${PROJECT_SOURCE_DIR}/configs)
+set_tests_properties(cli_diff PROPERTIES LABELS unit)
+
 # simulate -> simulate --plant replay -> estimate -> check through the real CLI.
 add_test(NAME cli_replay_roundtrip
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_roundtrip.sh $<TARGET_FILE:handover>
