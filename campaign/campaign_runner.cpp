@@ -327,8 +327,8 @@ CampaignPlan plan_campaign(const CampaignOptions& options) {
   }
   for (const Requirement& requirement : options.requirements) {
     if (requirement.property.empty() ||
-        !(requirement.at_least >= 0.0 && requirement.at_least <= 1.0)) {
-      throw std::invalid_argument("a requirement needs a property and at_least in [0, 1]");
+        !(requirement.threshold >= 0.0 && requirement.threshold <= 1.0)) {
+      throw std::invalid_argument("a requirement needs a property and a threshold in [0, 1]");
     }
   }
   if (options.sequential) {

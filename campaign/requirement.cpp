@@ -42,10 +42,10 @@ RequirementVerdict overall_verdict(const std::vector<RequirementResult>& results
 
 RequirementResult judge_requirement(const Requirement& requirement, uint64_t successes,
                                     uint64_t trials, uint64_t campaign_trials, double confidence) {
-  if (!(requirement.at_least >= 0.0 && requirement.at_least <= 1.0))
+  if (!(requirement.threshold >= 0.0 && requirement.threshold <= 1.0))
     throw std::invalid_argument("requirement on '" + requirement.property +
-                                "': at_least must lie in [0, 1], got " +
-                                format_number(requirement.at_least));
+                                "': " + requirement.key() + " must lie in [0, 1], got " +
+                                format_number(requirement.threshold));
   if (trials > campaign_trials)
     throw std::invalid_argument("requirement on '" + requirement.property +
                                 "': " + std::to_string(trials) + " trials reported it of only " +
@@ -60,14 +60,17 @@ RequirementResult judge_requirement(const Requirement& requirement, uint64_t suc
   }
   result.estimate = static_cast<double>(successes) / static_cast<double>(trials);
   result.interval = clopper_pearson_interval(successes, trials, confidence);
-  if (result.interval.lower >= requirement.at_least) {
+  const double threshold = requirement.threshold;
+  const bool above = result.interval.lower >= threshold, below = result.interval.upper <= threshold;
+  const bool at_least = requirement.bound == Requirement::Bound::at_least;
+  if (at_least ? above : below) {
     result.verdict = RequirementVerdict::met;
     result.trials_to_decide = 0;
-  } else if (result.interval.upper < requirement.at_least) {
+  } else if (at_least ? result.interval.upper < threshold : result.interval.lower > threshold) {
     result.verdict = RequirementVerdict::violated;
     result.trials_to_decide = 0;
-  } else if (const std::optional<uint64_t> needed = clopper_pearson_trials_to_decide(
-                 result.estimate, requirement.at_least, confidence)) {
+  } else if (const std::optional<uint64_t> needed =
+                 clopper_pearson_trials_to_decide(result.estimate, threshold, confidence)) {
     // Undecided now, so the rate's interval at this n still holds the threshold: needed > n.
     // As campaign trials, ⌈more · campaign_trials / trials⌉ in integers (no rounding, no
     // overflow: the remainder's product is below trials · campaign_trials).
@@ -79,17 +82,20 @@ RequirementResult judge_requirement(const Requirement& requirement, uint64_t suc
 }
 
 std::string RequirementResult::name() const {
-  return requirement.property + " >= " + format_number(requirement.at_least);
+  return requirement.property +
+         (requirement.bound == Requirement::Bound::at_least ? " >= " : " <= ") +
+         format_number(requirement.threshold);
 }
 
 std::string RequirementResult::explanation(double confidence) const {
   const std::string at = describe_interval(interval, confidence);
-  const std::string threshold = format_number(requirement.at_least);
+  const std::string threshold = format_number(requirement.threshold);
+  const bool at_least = requirement.bound == Requirement::Bound::at_least;
   switch (verdict) {
     case RequirementVerdict::met:
-      return "met: " + at + " lies at or above " + threshold;
+      return "met: " + at + (at_least ? " lies at or above " : " lies at or below ") + threshold;
     case RequirementVerdict::violated:
-      return "violated: " + at + " lies below " + threshold;
+      return "violated: " + at + (at_least ? " lies below " : " lies above ") + threshold;
     case RequirementVerdict::undecided:
       break;
   }
@@ -102,7 +108,7 @@ std::string RequirementResult::explanation(double confidence) const {
 
 nlohmann::json RequirementResult::to_json() const {
   return {{"property", requirement.property},
-          {"at_least", requirement.at_least},
+          {requirement.key(), requirement.threshold},
           {"estimate", trials > 0 ? nlohmann::json(estimate) : nlohmann::json(nullptr)},
           {"interval", {{"lower", interval.lower}, {"upper", interval.upper}}},
           {"verdict", to_string(verdict)},

@@ -1,6 +1,7 @@
 #pragma once
-// Statistical requirements on a campaign's properties, "P(property holds) ≥ at_least", each
-// judged from the property's Clopper-Pearson interval at the campaign's confidence.
+// Statistical requirements on a campaign's properties, "P(property holds) ≥ at_least" (or
+// "≤ at_most", for the rate of a failure indicator), each judged from the property's
+// Clopper-Pearson interval at the campaign's confidence.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,13 +13,17 @@
 namespace handover {
 
 struct Requirement {
+  enum class Bound { at_least, at_most };
   std::string property;
-  double at_least = 0.0;  // a probability, in [0, 1]
+  double threshold = 0.0;  // a probability, in [0, 1]
+  Bound bound = Bound::at_least;
+  const char* key() const { return bound == Bound::at_least ? "at_least" : "at_most"; }
 };
 
 enum class RequirementVerdict {
-  met,        // the interval's lower bound is at least the threshold
-  violated,   // its upper bound is below the threshold
+  met,        // the interval lies on the threshold's required side (at_least: its lower bound
+              // is at least the threshold; at_most: its upper bound at most)
+  violated,   // it lies wholly on the other side
   undecided,  // the interval holds the threshold, or no trial reported the property
 };
 
@@ -38,12 +43,12 @@ struct RequirementResult {
   // this rate cannot decide it (the estimate equals the threshold) or no trial reported it.
   std::optional<uint64_t> trials_to_decide;
 
-  // "task.safe >= 0.99".
+  // "task.safe >= 0.99", "outcome.unsafe <= 0.01".
   std::string name() const;
   // One line: the verdict and why, e.g. "undecided: the 95% interval [0.9227, 0.9826] holds
   // 0.95; about 1151 more trials would decide it at this rate".
   std::string explanation(double confidence) const;
-  // property, at_least, estimate, interval, verdict, trials_to_decide (null: none).
+  // property, at_least or at_most, estimate, interval, verdict, trials_to_decide (null: none).
   nlohmann::json to_json() const;
 };
 

@@ -159,7 +159,15 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
     const ConfigMap requirements = root.map("requirements");
     for (const std::string& property : requirements.keys()) {
       const ConfigMap requirement = requirements.map(property);
-      c.requirements.push_back({property, requirement.number("at_least", kProbability)});
+      // Exactly one bound; with neither, at_least's error (and its "did you mean") is the one.
+      if (requirement.has("at_most")) {
+        if (requirement.has("at_least"))
+          throw requirement.error("at_most", "give at_least or at_most, not both");
+        c.requirements.push_back(
+            {property, requirement.number("at_most", kProbability), Requirement::Bound::at_most});
+      } else {
+        c.requirements.push_back({property, requirement.number("at_least", kProbability)});
+      }
       requirement.reject_unknown_keys();
     }
     if (c.requirements.empty())

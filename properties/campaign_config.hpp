@@ -21,6 +21,7 @@
 //   confidence: 0.95
 //   requirements:                     # optional: judged at `confidence` (campaign/requirement.hpp)
 //     task.safe: {at_least: 0.9}      # a property the campaign reports, and P(it holds) ≥ 0.9
+//     outcome.unsafe: {at_most: 0.05} # or P(it holds) ≤ 0.05: the rate of an indicator
 //   failure_traces: {worst_per_property: 5, first: 10}   # optional: which failing traces to
 //                                     # keep (first: all keeps every one); the defaults shown
 #include <map>

@@ -45,6 +45,29 @@ TEST(Requirement, AnUpperBoundBelowTheThresholdViolatesIt) {
   EXPECT_EQ(judge_requirement({"p", 0.85}, 95, 100, 100, 0.95).verdict, RequirementVerdict::met);
 }
 
+// "At most" mirrors "at least": 0 of n holding is n of n failing, so the upper bound is
+// 1 − 0.025^(1/n): 0.012222 at n = 300 (undecided against 0.01, 68 more as above), 0.009180 at
+// 400 (met); 5 of 100 has the lower bound 1 − 0.983575 = 0.016425, above 0.01 (violated).
+TEST(Requirement, AtMostMirrorsAtLeast) {
+  const Requirement rare{"outcome.unsafe", 0.01, Requirement::Bound::at_most};
+  const RequirementResult short_run = judge_requirement(rare, 0, 300, 300, 0.95);
+  EXPECT_EQ(short_run.verdict, RequirementVerdict::undecided);
+  EXPECT_NEAR(short_run.interval.upper, 1.0 - 0.9877790, 1e-6);
+  EXPECT_EQ(short_run.trials_to_decide, 68u);
+  const RequirementResult long_run = judge_requirement(rare, 0, 400, 400, 0.95);
+  EXPECT_EQ(long_run.verdict, RequirementVerdict::met);
+  EXPECT_EQ(long_run.explanation(0.95),
+            "met: the 95% interval [0.0000, 0.0092] lies at or below 0.01");
+  const RequirementResult violated = judge_requirement(rare, 5, 100, 100, 0.95);
+  EXPECT_EQ(violated.verdict, RequirementVerdict::violated);
+  EXPECT_NEAR(violated.interval.lower, 1.0 - 0.983575, 1e-5);
+  EXPECT_EQ(violated.explanation(0.95),
+            "violated: the 95% interval [0.0164, 0.1128] lies above 0.01");
+  EXPECT_EQ(violated.name(), "outcome.unsafe <= 0.01");
+  EXPECT_EQ(violated.to_json()["at_most"], 0.01);
+  EXPECT_FALSE(violated.to_json().contains("at_least"));
+}
+
 // A property of one scenario in four: 50 of 200 trials report it. All 50 held; at least 0.95
 // is decided at 72 (⌈ln 0.025 / ln 0.95⌉) of its trials, 22 more, so 88 more of the campaign's.
 TEST(Requirement, TrialsToDecideCountTheCampaignsTrials) {

@@ -217,14 +217,18 @@ std::string with_requirements(const std::string& entries) {
 TEST(HandoverCampaign, ReadsRequirementsInFileOrder) {
   testing::TempDir dir;
   const CampaignConfig config = config_from(
-      dir, with_requirements("  z.z_near_setpoint: {at_least: 0.5}\n  task.safe: {at_least: 1}\n"));
-  ASSERT_EQ(config.requirements.size(), 2u);
+      dir, with_requirements("  z.z_near_setpoint: {at_least: 0.5}\n  task.safe: {at_least: 1}\n"
+                             "  outcome.unsafe: {at_most: 0.05}\n"));
+  ASSERT_EQ(config.requirements.size(), 3u);
+  EXPECT_EQ(config.requirements[2].bound, Requirement::Bound::at_most);
+  EXPECT_EQ(config.requirements[2].threshold, 0.05);
+  EXPECT_EQ(config.requirements[0].bound, Requirement::Bound::at_least);
   EXPECT_EQ(config.requirements[0].property, "z.z_near_setpoint");
-  EXPECT_EQ(config.requirements[0].at_least, 0.5);
+  EXPECT_EQ(config.requirements[0].threshold, 0.5);
   EXPECT_EQ(config.requirements[1].property, "task.safe");
-  EXPECT_EQ(config.requirements[1].at_least, 1.0);
+  EXPECT_EQ(config.requirements[1].threshold, 1.0);
   const HandoverCampaign campaign(config);
-  EXPECT_EQ(campaign.runner_options("out", 1).requirements.size(), 2u);
+  EXPECT_EQ(campaign.runner_options("out", 1).requirements.size(), 3u);
 }
 
 TEST(HandoverCampaign, RejectsBadRequirementsAtTheirLineAndKey) {
@@ -243,7 +247,8 @@ TEST(HandoverCampaign, RejectsBadRequirementsAtTheirLineAndKey) {
             "campaign.yaml:15: field 'requirements.task.safe': expected a mapping");
   EXPECT_EQ(
       error("  task.safe: {at_least: 0.9}\n  z.z_near_setpoint: {at_least: 0.9, at_most: 1}\n"),
-      "campaign.yaml:16: field 'requirements.z.z_near_setpoint.at_most': unknown key");
+      "campaign.yaml:16: field 'requirements.z.z_near_setpoint.at_most': give at_least or "
+      "at_most, not both");
   EXPECT_EQ(error("  task.safe: {atleast: 0.9}\n"),
             "campaign.yaml:15: field 'requirements.task.safe.at_least': missing required field; "
             "found the unknown key 'atleast': did you mean 'at_least'?");
