@@ -58,4 +58,12 @@ if(HANDOVER_WITH_MPI)
   # components keep until exit (none of it handover's); leak checking stays on everywhere else.
   set_tests_properties(cli_mpi_campaign PROPERTIES LABELS unit PROCESSORS 2
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+  # Issue 24: the docs/mpi.md Slurm batch script on a one-node Slurm cluster started by the test
+  # (root, slurm-wlm and munge; skipped with the reason otherwise).
+  add_test(NAME slurm_campaign
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm_campaign_test.sh $<TARGET_FILE:handover>
+      ${PROJECT_SOURCE_DIR}/configs)
+  set_tests_properties(slurm_campaign PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 400
+    PROCESSORS 2 RUN_SERIAL ON)
 endif()
