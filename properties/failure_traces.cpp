@@ -28,6 +28,10 @@ std::vector<uint64_t> FailureTraces::prune(const std::set<uint64_t>& kept) const
   if (fs::is_directory(directory_))
     for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
       const std::string name = entry.path().filename().string();
+      if (entry.path().extension() == ".partial") {  // a trace a kill cut short
+        fs::remove(entry.path());
+        continue;
+      }
       if (name.rfind("trial_", 0) != 0 || entry.path().extension() != ".csv") continue;
       const std::string number = name.substr(6, name.size() - 10);
       if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) continue;

@@ -21,7 +21,8 @@ class FailureTraces {
 
   // Called from the trial threads: writes the trace of a failing trial that may stay kept.
   void offer(uint64_t trial, const TrialOutcome& outcome, const Trace& trace);
-  // Removes every trace of a trial outside `kept`; returns the trials of `kept` that have none
+  // Removes every trace of a trial outside `kept`, and traces a kill left half-written; returns
+  // the trials of `kept` that have none
   // (run by an earlier invocation that did not keep them, or deleted since).
   std::vector<uint64_t> prune(const std::set<uint64_t>& kept) const;
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # A small hand-over campaign under `mpirun -np 2` against the same campaign in one process:
 # summary.json byte for byte and trials.jsonl the same trials (sorted by index; the wall time of
-# each trial aside), a resume under MPI from a log cut mid-line as a kill leaves it, and a
-# sequential test that decides identically; a Fig. 14 campaign gives the same fig14.json.
+# each trial aside), a resume under MPI from a log cut mid-line as a kill leaves it, a resume
+# after one rank was killed mid-run, and a sequential test that decides identically; a Fig. 14
+# campaign gives the same fig14.json.
 # Usage: test_mpi_campaign.sh <handover binary> <configs dir> <mpiexec>
 set -uo pipefail
 cli="$1" configs="$2" mpiexec="$3"
@@ -74,6 +75,35 @@ grep -q '"decision": "accept_h0"' sequential_single/summary.json ||
   fail "the sequential test did not accept H0: $(cat sequential_single/summary.json)"
 grep -q 'accept_h0 after 8 trials' sequential_mpi.txt || fail "MPI: no decision after 8"
 same_summary sequential_single sequential_mpi
+
+# Issue 24: one rank killed mid-campaign (SIGKILL to rank 1: Open MPI then ends the whole job);
+# the rerun resumes from what rank 0 logged and ends with the uninterrupted summary.
+base | sed 's/^trials: 200/trials: 120/' > long.yaml
+run long_single.txt "$cli" campaign long.yaml -o long_single --threads 2
+mpi "$cli" campaign long.yaml -o long_killed --threads 1 > killed.txt 2>&1 &
+job=$!
+for _ in $(seq 600); do
+  [ "$(cat long_killed/trials.jsonl 2> /dev/null | wc -l)" -ge 5 ] && break
+  sleep 0.05
+done
+victim=""
+for pid in $(pgrep -f "campaign long.yaml -o long_killed"); do
+  tr '\0' '\n' < "/proc/$pid/environ" 2> /dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1" && victim="$pid"
+done
+if [ -z "$victim" ]; then
+  fail "no rank 1 to kill (the job ended before 5 trials were logged?)"
+else
+  kill -KILL "$victim"
+fi
+wait "$job" && fail "the job with a killed rank exited 0"
+logged="$(wc -l < long_killed/trials.jsonl)"
+[ "$logged" -lt 120 ] || fail "the killed job logged every trial ($logged): the kill came too late"
+run long_resumed.txt mpi "$cli" campaign long.yaml -o long_killed --threads 1
+same_summary long_single long_killed
+same_trials long_single long_killed
+cmp -s <(ls long_single/failures) <(ls long_killed/failures) ||
+  fail "the kept traces after the kill differ: $(diff <(ls long_single/failures) <(ls long_killed/failures))"
+cmp -s long_single/failures.tsv long_killed/failures.tsv || fail "failures.tsv differs after the kill"
 
 # Trials that throw on any rank (their failing traces cannot be written: failures/ is a file)
 # are recorded as errors: the campaign completes, lists them and exits non-zero.
