@@ -4,6 +4,7 @@
 // srun (built with MPI) the campaign's trials are spread over the processes; rank 0 reports.
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "campaign/campaign_junit.hpp"
 #include "campaign/distributed_campaign.hpp"
@@ -233,13 +234,14 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
   reports->commit_failure_list();
 
   const KeptFailures& kept = reports->kept();
-  const std::vector<uint64_t> missing = traces.prune(kept.trials());
+  const std::set<uint64_t> kept_trials = kept.trials();
+  const std::vector<uint64_t> missing = traces.prune(kept_trials);
   const auto counterexample = worst_counterexample(campaign, kept, config.shrink);
   if (counterexample) {
     AtomicFile file(o.output + "/counterexample.json");
     file.stream() << counterexample->to_json().dump(2) << '\n';
     file.commit();
-    const uint64_t with_trace = kept.trials().size() - missing.size();
+    const uint64_t with_trace = kept_trials.size() - missing.size();
     std::cout << describe(*counterexample) << "\n"
               << kept.failing_trials() << " failing trials, listed in " << o.output
               << "/failures.tsv; traces of " << with_trace << " in " << traces.directory()

@@ -7,6 +7,13 @@ target_compile_definitions(test_tools PRIVATE HANDOVER_CLI="$<TARGET_FILE:handov
   HANDOVER_PNG_COLOURS="${CMAKE_CURRENT_SOURCE_DIR}/png_colours.py")
 add_dependencies(test_tools handover)
 
+# A shell test of the real CLI, given the binary and the shipped configs; label unit.
+function(handover_cli_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+    $<TARGET_FILE:handover> ${PROJECT_SOURCE_DIR}/configs)
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
 # Bad user inputs through the real CLI: clear message, non-zero exit, no output file.
 add_test(NAME cli_bad_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.sh $<TARGET_FILE:handover>
@@ -14,34 +21,19 @@ add_test(NAME cli_bad_inputs
 set_tests_properties(cli_bad_inputs PROPERTIES LABELS unit)
 
 # Issue 25: refused commands keep earlier results, outputs are checked first, check's reasons.
-add_test(NAME cli_trust
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_trust.sh $<TARGET_FILE:handover>
-    ${PROJECT_SOURCE_DIR}/configs)
-set_tests_properties(cli_trust PROPERTIES LABELS unit)
+handover_cli_test(cli_trust test_trust.sh)
 
 # Issue 21: requirements' verdicts, exit codes and the JUnit report through the real CLI.
-add_test(NAME cli_requirements
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_requirements.sh $<TARGET_FILE:handover>
-    ${PROJECT_SOURCE_DIR}/configs)
-set_tests_properties(cli_requirements PROPERTIES LABELS unit)
+handover_cli_test(cli_requirements test_requirements.sh)
 
 # Issue 24: failing traces bounded, failures.tsv complete, --keep-traces and failure_traces.
-add_test(NAME cli_failure_traces
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_failure_traces.sh $<TARGET_FILE:handover>
-    ${PROJECT_SOURCE_DIR}/configs)
-set_tests_properties(cli_failure_traces PROPERTIES LABELS unit)
+handover_cli_test(cli_failure_traces test_failure_traces.sh)
 
 # Issue 21: handover diff as a regression gate: seed-only pass, mis-set noise fails, refusals.
-add_test(NAME cli_diff
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_diff.sh $<TARGET_FILE:handover>
-    ${PROJECT_SOURCE_DIR}/configs)
-set_tests_properties(cli_diff PROPERTIES LABELS unit)
+handover_cli_test(cli_diff test_diff.sh)
 
 # simulate -> simulate --plant replay -> estimate -> check through the real CLI.
-add_test(NAME cli_replay_roundtrip
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_roundtrip.sh $<TARGET_FILE:handover>
-    ${PROJECT_SOURCE_DIR}/configs)
-set_tests_properties(cli_replay_roundtrip PROPERTIES LABELS unit)
+handover_cli_test(cli_replay_roundtrip test_replay_roundtrip.sh)
 
 # handover fig14 and a kind: fig14 campaign: the same fig14.json; a killed campaign resumes to it.
 add_test(NAME cli_fig14
