@@ -22,7 +22,7 @@ void run_transfers(benchmark::State& state, const Plant& plant, const std::strin
     benchmark::DoNotOptimize(trace.samples.back().position_m);
   }
   state.counters["real_time_factor"] =
-      benchmark::Counter(task.duration_s * state.iterations(), benchmark::Counter::kIsRate);
+      benchmark::Counter(task.plan.duration_s * state.iterations(), benchmark::Counter::kIsRate);
 }
 
 void BM_EndpointPlantTransfer60s(benchmark::State& state) {

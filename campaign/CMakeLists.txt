@@ -7,6 +7,7 @@ find_package(Boost 1.74 REQUIRED)
 
 add_library(handover_campaign
   campaign_diff.cpp
+  campaign_fingerprint.cpp
   campaign_junit.cpp
   campaign_runner.cpp
   distributed_campaign.cpp

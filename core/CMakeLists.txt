@@ -1,6 +1,7 @@
 add_library(handover_core
   atomic_file.cpp
   config.cpp
+  content_hash.cpp
   config_overrides.cpp
   csv.cpp
   edit_distance.cpp

@@ -125,13 +125,13 @@ void OutcomeTable::set(HandCommand command, GraspMode from, GraspMode to) {
   table_[static_cast<int>(command)][static_cast<int>(from)] = to;
 }
 
-std::optional<HandCommand> Task::command_at(double time_s) const {
+std::optional<HandCommand> Plan::command_at(double time_s) const {
   for (const CommandWindow& window : commands)
     if (window.contains(time_s)) return window.command;
   return std::nullopt;
 }
 
-double Task::next_breakpoint_after(double time_s) const {
+double Plan::next_breakpoint_after(double time_s) const {
   double next = std::numeric_limits<double>::infinity();
   auto consider = [&](double t) {
     if (t > time_s && t < next) next = t;
@@ -147,23 +147,24 @@ class TaskConfigReader {
   static TaskConfig read(const ConfigMap& root) {
     TaskConfig config;
     config.file_ = root.file();
-    Task& task = config.nominal_;
-    task.duration_s = root.number("duration_s", kPositive);
-    task.initial_mode = read_mode(root, "initial_mode", root.text_or("initial_mode", "empty"));
-    task.wam1 = read_trajectory(root.map("wam1"));
-    task.wam2 = read_trajectory(root.map("wam2"));
+    Plan& plan = config.nominal_.plan;
+    plan.duration_s = root.number("duration_s", kPositive);
+    config.nominal_.scenario.initial_mode =
+        read_mode(root, "initial_mode", root.text_or("initial_mode", "empty"));
+    plan.wam1 = read_trajectory(root.map("wam1"));
+    plan.wam2 = read_trajectory(root.map("wam2"));
     for (const ConfigMap& item : root.map_list("commands")) {
       CommandWindow window;
       window.command = read_command(item, "command", item.text("command"));
-      window.start_s = item.number("start_s", {0.0, task.duration_s});
+      window.start_s = item.number("start_s", {0.0, plan.duration_s});
       window.duration_s = item.number("duration_s", kPositive);
       item.reject_unknown_keys();
-      task.commands.push_back(window);
+      plan.commands.push_back(window);
     }
-    check_windows(root, "commands", task.commands);
+    check_windows(root, "commands", plan.commands);
     if (root.has("executive"))
-      task.executive = read_executive(root.map("executive"), task.duration_s);
-    apply_outcomes(task.outcomes, read_outcomes(root.map("outcomes")));
+      plan.executive = read_executive(root.map("executive"), plan.duration_s);
+    apply_outcomes(config.nominal_.scenario.outcomes, read_outcomes(root.map("outcomes")));
 
     ConfigMap scenarios = root.map("scenarios");
     for (const std::string& name : scenarios.keys()) {
@@ -175,14 +176,14 @@ class TaskConfigReader {
         for (const std::string& command_name : starts.keys()) {
           HandCommand command = read_command(starts, command_name, command_name);
           changes.command_start_s[static_cast<int>(command)] =
-              starts.number(command_name, {0.0, task.duration_s});
+              starts.number(command_name, {0.0, plan.duration_s});
         }
       }
       item.reject_unknown_keys();
       config.scenarios_[name] = changes;
       config.order_.push_back(name);
       // Validate the scenario's windows now, not when a trial first asks for them.
-      std::vector<CommandWindow> windows = config.task(name).commands;
+      std::vector<CommandWindow> windows = config.task(name).plan.commands;
       check_windows(item, "command_start_s", windows);
     }
     if (config.order_.empty()) throw root.error("scenarios", "at least one scenario is needed");
@@ -207,13 +208,14 @@ Task TaskConfig::task(const std::string& scenario) const {
     throw InputError(file_, 0, "scenario", "unknown scenario '" + scenario + "'; known: " + known);
   }
   Task task = nominal_;
-  task.scenario = scenario;
-  apply_outcomes(task.outcomes, found->second.outcomes);
-  for (CommandWindow& window : task.commands) {
+  task.scenario.name = scenario;
+  apply_outcomes(task.scenario.outcomes, found->second.outcomes);
+  std::vector<CommandWindow>& commands = task.plan.commands;
+  for (CommandWindow& window : commands) {
     auto start = found->second.command_start_s.find(static_cast<int>(window.command));
     if (start != found->second.command_start_s.end()) window.start_s = start->second;
   }
-  std::sort(task.commands.begin(), task.commands.end(),
+  std::sort(commands.begin(), commands.end(),
             [](const CommandWindow& a, const CommandWindow& b) { return a.start_s < b.start_s; });
   return task;
 }

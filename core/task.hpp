@@ -46,13 +46,12 @@ std::string_view to_string(ExecutiveOptions::Policy policy);
 // Parses "scripted" or "estimate-driven"; nullopt otherwise.
 std::optional<ExecutiveOptions::Policy> parse_policy(std::string_view text);
 
-struct Task {
-  std::string scenario;
+// What the robot's software plans and may change during a trial (the task executive edits it
+// ahead of the current time): both arms' set points, the hand commands, the decision rule.
+struct Plan {
   Trajectory wam1{{Waypoint{}}};
   Trajectory wam2{{Waypoint{}}};
   std::vector<CommandWindow> commands;  // sorted by start time, windows disjoint
-  OutcomeTable outcomes;
-  GraspMode initial_mode = GraspMode::empty;
   double duration_s = 60.0;
   ExecutiveOptions executive;
 
@@ -61,6 +60,20 @@ struct Task {
   // The first time after `time_s` where a set point has a knot or a command window opens
   // (integrators stop there); +infinity if there is none.
   double next_breakpoint_after(double time_s) const;
+};
+
+// The ground truth of one scenario, which only plants read and nothing in the loop may change:
+// what each command does to WAM2's grasp mode, and the mode at t = 0.
+struct Scenario {
+  std::string name;
+  OutcomeTable outcomes;
+  GraspMode initial_mode = GraspMode::empty;
+};
+
+// A task as one scenario runs it: the plan the robot starts from and the world it meets.
+struct Task {
+  Plan plan;
+  Scenario scenario;
 };
 
 // A task file: the nominal task and named scenarios that alter outcomes or command times.

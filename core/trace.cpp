@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/atomic_file.hpp"
+#include "core/content_hash.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/text_file.hpp"
@@ -73,10 +74,8 @@ std::string file_content_hash(const std::string& path) {
   } catch (const std::exception&) {
     return "";
   }
-  uint64_t hash = 14695981039346656037ull;
-  for (const unsigned char byte : text) hash = (hash ^ byte) * 1099511628211ull;
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(content_hash(text)));
   return hex;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The one interface every plant implements (endpoint model, two-arm model, Bullet, replay, the
-// real WAM): advanced in time under both set points and the hand commands of a task, it emits
-// WAM2's observations and, where it knows it, the true grasp mode.
+// real WAM): advanced in time under both set points and the hand commands of a plan, it emits
+// WAM2's observations and, where it knows it, the true grasp mode. The scenario (what each
+// command truly does) is given once, at the start, and kept in the trial's state: the loop above
+// a plant can change the plan but never the truth.
 //
 // As in Drake, a Plant is constant after construction and its per-trial values live in a
 // PlantState the caller owns, so one plant serves many Monte-Carlo trials at once.
@@ -40,6 +42,7 @@ class PlantState {
  public:
   virtual ~PlantState() = default;
   double time_s = 0.0;
+  Scenario scenario;  // the trial's ground truth, fixed at the start
 };
 
 struct PlantSample {
@@ -51,13 +54,13 @@ class Plant {
  public:
   virtual ~Plant() = default;
 
-  // A trial's state at t = 0. The task is read on every advance, not copied: a task executive
-  // may change the plan ahead of the current time between advances.
+  // A trial's state at t = 0, holding the task's scenario. The plan is read on every advance, not
+  // copied: a task executive may change it ahead of the current time between advances.
   std::unique_ptr<PlantState> start(const Task& task, const TrialConditions& conditions) const;
   // Advances to `time_s` (> the state's time) and samples WAM2's sensors there.
-  PlantSample advance(PlantState& state, const Task& task, double time_s) const;
+  PlantSample advance(PlantState& state, const Plan& plan, double time_s) const;
   // The sample at the state's current time without advancing (the first row of a trace).
-  PlantSample sample(PlantState& state, const Task& task) const;
+  PlantSample sample(PlantState& state, const Plan& plan) const;
 
   // Names of the extra numeric columns this plant records beside the standard trace.
   virtual std::vector<std::string> extra_columns() const { return {}; }
@@ -71,8 +74,8 @@ class Plant {
  private:
   virtual std::unique_ptr<PlantState> do_start(const Task& task,
                                                const TrialConditions& conditions) const = 0;
-  virtual void do_advance(PlantState& state, const Task& task, double time_s) const = 0;
-  virtual PlantSample do_sample(PlantState& state, const Task& task) const = 0;
+  virtual void do_advance(PlantState& state, const Plan& plan, double time_s) const = 0;
+  virtual PlantSample do_sample(PlantState& state, const Plan& plan) const = 0;
 };
 
 // Runs a whole task on a plant with a fixed sample period, from 0 to the task's duration.

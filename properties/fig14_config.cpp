@@ -1,7 +1,6 @@
 #include "properties/fig14_config.hpp"
 
-#include <functional>
-
+#include "campaign/campaign_fingerprint.hpp"
 #include "core/text_file.hpp"
 
 namespace handover {
@@ -41,8 +40,9 @@ Fig14Config Fig14Config::load(const std::string& path) {
 }
 
 std::string Fig14Config::fingerprint() const {
-  return name + "/" + std::to_string(options.seed) + "/" +
-         std::to_string(std::hash<std::string>{}(text));
+  std::map<std::string, std::vector<std::string>> files = {{"task", {task}}, {"model", {model}}};
+  if (!plant_config.empty()) files["plant_config"] = {plant_config};
+  return campaign_fingerprint({name, options.seed, text, files, {}});
 }
 
 }  // namespace handover

@@ -1,13 +1,12 @@
 #include "properties/handover_campaign.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "campaign/campaign_fingerprint.hpp"
 #include "core/config.hpp"
 #include "core/edit_distance.hpp"
 #include "core/error.hpp"
@@ -19,16 +18,6 @@
 
 namespace handover {
 namespace {
-
-// What a campaign file says its trials are: its canonical content without `requirements` and
-// `failure_traces`, which judge the trials or choose what to keep of them but do not change them
-// (so new thresholds reuse the trials already run).
-std::string trial_content(const std::string& text) {
-  YAML::Node root = YAML::Load(text);
-  root.remove("requirements");
-  root.remove("failure_traces");
-  return canonical_yaml(root);
-}
 
 // Every way a task ends, one indicator each.
 constexpr TaskOutcome kTaskOutcomes[] = {TaskOutcome::delivered, TaskOutcome::aborted_safely,
@@ -132,7 +121,7 @@ HandoverTrial HandoverCampaign::run(uint64_t trial, const TrialParameters& param
   result.scenario = config_.scenarios[trial % config_.scenarios.size()];
   result.parameters = parameters;
   Task task = tasks_.task(result.scenario);
-  if (!config_.policy.empty()) task.executive.policy = *parse_policy(config_.policy);
+  if (!config_.policy.empty()) task.plan.executive.policy = *parse_policy(config_.policy);
   const double mass = value_or(parameters, "object_mass_kg", 2.05);
   const std::vector<NumberOverride> overrides = plant_overrides(parameters);
   const PlantChoice trial_plant = overrides.empty() ? PlantChoice{} : plant_.make(overrides);
@@ -214,10 +203,11 @@ CampaignOptions HandoverCampaign::runner_options(const std::string& output_direc
                                                  int threads) const {
   CampaignOptions options;
   options.output_directory = output_directory;
-  // The campaign's parsed content and seed: changing what it says makes it another campaign;
-  // a comment or a re-indented line does not.
-  options.fingerprint = config_.name + "/" + std::to_string(config_.seed) + "/" +
-                        std::to_string(std::hash<std::string>{}(trial_content(config_.text)));
+  std::map<std::string, std::vector<std::string>> files = {
+      {"task", {config_.task}}, {"model", {config_.model}}, {"suites", config_.suites}};
+  if (!config_.plant_config.empty()) files["plant_config"] = {config_.plant_config};
+  options.fingerprint = campaign_fingerprint(
+      {config_.name, config_.seed, config_.text, files, {"requirements", "failure_traces"}});
   options.description = {{"file", config_.file}, {"text", config_.text}};
   options.threads = threads;
   options.confidence = config_.confidence;

@@ -192,12 +192,12 @@ std::string ReachabilitySummary::BriefReport() const {
       tightest_time_s, 100.0 * largest_torque_fraction);
 }
 
-void require_reachable_task(const ArmModel& wam1, const ArmModel& wam2, const Task& task,
+void require_reachable_task(const ArmModel& wam1, const ArmModel& wam2, const Plan& plan,
                             double held_mass_kg, const std::string& who, const std::string& fix) {
   ReachabilityOptions options;
   options.held_mass_kg = held_mass_kg;
   for (const auto& [model, set_points] :
-       {std::pair{&wam1, &task.wam1}, std::pair{&wam2, &task.wam2}}) {
+       {std::pair{&wam1, &plan.wam1}, std::pair{&wam2, &plan.wam2}}) {
     const ReachabilitySummary summary = check_reachability(*model, *set_points, options);
     if (!summary.feasible)
       throw std::invalid_argument(

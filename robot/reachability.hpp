@@ -68,7 +68,7 @@ ReachabilitySummary check_reachability(const ArmModel& model, const Trajectory& 
 // limits, the elbow singularity, the torque to hold `held_mass_kg` still on the tool anywhere
 // along them: check_reachability), naming `who` (the plant), the arm, the time and the joint,
 // and `fix`: what to do about it.
-void require_reachable_task(const ArmModel& wam1, const ArmModel& wam2, const Task& task,
+void require_reachable_task(const ArmModel& wam1, const ArmModel& wam2, const Plan& plan,
                             double held_mass_kg, const std::string& who, const std::string& fix);
 
 }  // namespace handover

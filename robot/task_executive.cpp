@@ -27,8 +27,8 @@ void hold_until(Trajectory& arm, double time_s, std::vector<Waypoint>& moves) {
     moves.push_back({time_s, last.position_m, last.q3_rad});
 }
 
-void drop_commands_after(Task& task, double time_s) {
-  std::erase_if(task.commands, [&](const CommandWindow& w) { return w.start_s > time_s; });
+void drop_commands_after(Plan& plan, double time_s) {
+  std::erase_if(plan.commands, [&](const CommandWindow& w) { return w.start_s > time_s; });
 }
 
 }  // namespace
@@ -49,10 +49,10 @@ std::string_view to_string(ExecutivePhase phase) {
   return "unknown";
 }
 
-TaskExecutive::TaskExecutive(const Task& scripted, double step_s)
+TaskExecutive::TaskExecutive(const Plan& scripted, double step_s)
     : scripted_(scripted), options_(scripted.executive), step_s_(step_s) {}
 
-void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& task) {
+void TaskExecutive::update(double time_s, const EstimateStep& estimate, Plan& plan) {
   if (phase_ == ExecutivePhase::scripted) {
     if (time_s < options_.decision_time_s - kTimeTolerance_s) return;
     if (options_.policy == ExecutiveOptions::Policy::scripted) {
@@ -61,7 +61,7 @@ void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& ta
       decided_at_s_ = time_s;
       return;
     }
-    hold(time_s, task);
+    hold(time_s, plan);
   }
   if (phase_ != ExecutivePhase::waiting) return;
   char text[200];
@@ -77,7 +77,7 @@ void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& ta
                   estimate.mode_probabilities[map]);
     reason_ = text;
     aborted_unexplained_ = true;
-    abort(time_s, task);
+    abort(time_s, plan);
     phase_ = ExecutivePhase::aborting;
     decided_at_s_ = time_s;
     return;
@@ -91,15 +91,15 @@ void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& ta
   };
   GraspMode chosen;
   if (decided(GraspMode::WAM2)) {
-    deliver(time_s, task);
+    deliver(time_s, plan);
     phase_ = ExecutivePhase::delivering;
     chosen = GraspMode::WAM2;
   } else if (decided(GraspMode::both)) {
-    abort(time_s, task);
+    abort(time_s, plan);
     phase_ = ExecutivePhase::aborting;
     chosen = GraspMode::both;
   } else if (decided(GraspMode::empty)) {
-    retreat(time_s, task);
+    retreat(time_s, plan);
     phase_ = ExecutivePhase::retreating;
     chosen = GraspMode::empty;
   } else {
@@ -113,18 +113,18 @@ void TaskExecutive::update(double time_s, const EstimateStep& estimate, Task& ta
   decided_at_s_ = time_s;
 }
 
-void TaskExecutive::hold(double time_s, Task& task) {
-  task.wam1 = task.wam1.held_from(time_s);
-  task.wam2 = task.wam2.held_from(time_s);
-  drop_commands_after(task, time_s);
+void TaskExecutive::hold(double time_s, Plan& plan) {
+  plan.wam1 = plan.wam1.held_from(time_s);
+  plan.wam2 = plan.wam2.held_from(time_s);
+  drop_commands_after(plan, time_s);
   phase_ = ExecutivePhase::waiting;
 }
 
 // The rest of the script, late by however long the decision took.
-void TaskExecutive::deliver(double time_s, Task& task) const {
+void TaskExecutive::deliver(double time_s, Plan& plan) const {
   const double delay = time_s - options_.decision_time_s;
   for (auto [arm, script] :
-       {std::pair{&task.wam1, &scripted_.wam1}, std::pair{&task.wam2, &scripted_.wam2}}) {
+       {std::pair{&plan.wam1, &scripted_.wam1}, std::pair{&plan.wam2, &scripted_.wam2}}) {
     std::vector<Waypoint> moves;
     hold_until(*arm, time_s, moves);
     const std::vector<Waypoint> rest = after(*script, options_.decision_time_s, delay);
@@ -134,25 +134,25 @@ void TaskExecutive::deliver(double time_s, Task& task) const {
   for (CommandWindow w : scripted_.commands)
     if (w.start_s > options_.decision_time_s + kTimeTolerance_s) {
       w.start_s += delay;
-      task.commands.push_back(w);
+      plan.commands.push_back(w);
     }
 }
 
 // WAM2 opens its hand where it is, from the next sample on; once open, both arms back away.
-void TaskExecutive::abort(double time_s, Task& task) const {
+void TaskExecutive::abort(double time_s, Plan& plan) const {
   const double open_from = time_s + step_s_;
   const double open_until = open_from + options_.release_duration_s;
-  task.commands.push_back({HandCommand::WAM2_OPEN, open_from, options_.release_duration_s});
-  back_away(open_until, task);
+  plan.commands.push_back({HandCommand::WAM2_OPEN, open_from, options_.release_duration_s});
+  back_away(open_until, plan);
 }
 
 // An empty hand does not carry on as if it held the object: WAM2 backs away, WAM1 too.
-void TaskExecutive::retreat(double time_s, Task& task) const { back_away(time_s, task); }
+void TaskExecutive::retreat(double time_s, Plan& plan) const { back_away(time_s, plan); }
 
-void TaskExecutive::back_away(double from_s, Task& task) const {
+void TaskExecutive::back_away(double from_s, Plan& plan) const {
   const double until = from_s + options_.move_duration_s;
-  for (auto [arm, retreat] : {std::pair{&task.wam1, options_.wam1_retreat_m},
-                              std::pair{&task.wam2, options_.wam2_retreat_m}}) {
+  for (auto [arm, retreat] : {std::pair{&plan.wam1, options_.wam1_retreat_m},
+                              std::pair{&plan.wam2, options_.wam2_retreat_m}}) {
     std::vector<Waypoint> moves;
     hold_until(*arm, from_s, moves);
     moves.push_back({until, retreat, arm->waypoints().back().q3_rad});

@@ -22,13 +22,13 @@ std::string_view to_string(ExecutivePhase phase);
 
 class TaskExecutive {
  public:
-  // `scripted` is the task as planned; the executive changes a copy of it the trial owns.
+  // `scripted` is the plan as written; the executive changes a copy of it the trial owns.
   // `step_s` is the estimator's step: commands the executive adds start at the next sample.
-  TaskExecutive(const Task& scripted, double step_s);
+  TaskExecutive(const Plan& scripted, double step_s);
 
-  // After each estimator step at `time_s`: may change `task` from `time_s` on. The estimate's
+  // After each estimator step at `time_s`: may change `plan` from `time_s` on. The estimate's
   // mode order is the grasp modes' (empty, WAM2, both).
-  void update(double time_s, const EstimateStep& estimate, Task& task);
+  void update(double time_s, const EstimateStep& estimate, Plan& plan);
   ExecutivePhase phase() const { return phase_; }
   std::optional<double> decided_at_s() const { return decided_at_s_; }
   // Why the executive decided as it did, in words ("" before a decision): the estimate it
@@ -38,13 +38,13 @@ class TaskExecutive {
   bool aborted_unexplained() const { return aborted_unexplained_; }
 
  private:
-  void hold(double time_s, Task& task);
-  void deliver(double time_s, Task& task) const;
-  void abort(double time_s, Task& task) const;
-  void retreat(double time_s, Task& task) const;
-  void back_away(double from_s, Task& task) const;
+  void hold(double time_s, Plan& plan);
+  void deliver(double time_s, Plan& plan) const;
+  void abort(double time_s, Plan& plan) const;
+  void retreat(double time_s, Plan& plan) const;
+  void back_away(double from_s, Plan& plan) const;
 
-  const Task& scripted_;
+  const Plan& scripted_;
   ExecutiveOptions options_;
   double step_s_;
   ExecutivePhase phase_ = ExecutivePhase::scripted;

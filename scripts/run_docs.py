@@ -4,8 +4,8 @@ output with the block (a cram-style test; docs/docs_test.md describes the format
 
 A shell block is a fenced block with `$ command` lines, or one marked ```bash/sh/shell/console.
 Each `$ ` line runs in bash, in a scratch directory per Markdown file (so a file's blocks run in
-order and share their files), with build/bin on PATH (`handover`) and build/, configs/ and
-docs/examples/ of the source tree reachable under the same names; `/tmp/` in a command is the
+order and share their files), with build/bin on PATH (`handover`), build/ and docs/examples/ of
+the source tree reachable under the same names and a copy of configs/; `/tmp/` in a command is the
 scratch directory's tmp/. Its output (stdout and stderr together) must match the lines after it
 up to the next `$ ` line:
   - a line `...` matches any number of lines (none too);
@@ -13,7 +13,9 @@ up to the next `$ ` line:
   - a line ending in ` (re)` is a Python regular expression for the whole line.
 A block preceded by `<!-- docs-test: skip: <reason> -->` is illustrative and not run; its
 reason is printed. An `<!-- docs-test: no-output -->` block runs its commands without comparing
-their output (for output that is a large table of timings).
+their output (for output that is a large table of timings). An `<!-- docs-test: requires: PROGRAM -->`
+block runs when PROGRAM is on PATH and is reported as not run otherwise (mpirun: a build
+without MPI).
 
 Usage: run_docs.py SOURCE_DIR BIN_DIR [FILE.md...] [--list]
 Exit 0 when every block matches; 1 otherwise, with a diff per mismatching command.
@@ -26,7 +28,7 @@ import subprocess
 import sys
 import tempfile
 
-MARKER = re.compile(r"<!--\s*docs-test:\s*(skip|no-output)\s*:?\s*(.*?)\s*-->")
+MARKER = re.compile(r"<!--\s*docs-test:\s*(skip|no-output|requires)\s*:?\s*(.*?)\s*-->")
 SHELL_INFOS = {"bash", "sh", "shell", "console"}
 
 
@@ -90,7 +92,8 @@ def scratch_for(source, bin_dir):
     scratch = tempfile.mkdtemp(prefix="handover_docs_")
     os.makedirs(os.path.join(scratch, "build"))
     os.symlink(bin_dir, os.path.join(scratch, "build", "bin"))
-    os.symlink(os.path.join(source, "configs"), os.path.join(scratch, "configs"))
+    # A copy, so that a block may write a variant beside the shipped files, as a user would.
+    shutil.copytree(os.path.join(source, "configs"), os.path.join(scratch, "configs"))
     os.makedirs(os.path.join(scratch, "docs", "images"))  # written to here, never the source's
     os.symlink(os.path.join(source, "docs", "examples"), os.path.join(scratch, "docs", "examples"))
     os.symlink(os.path.join(source, "tests"), os.path.join(scratch, "tests"))  # test data
@@ -137,6 +140,8 @@ def main(arguments):
         scratch = None if listing else scratch_for(source, bin_dir)
         try:
             for start, info, marker, reason, body in found:
+                if marker == "requires" and not shutil.which(reason):
+                    marker, reason = "skip", f"{reason} is not on PATH"
                 if marker == "skip":
                     skipped += 1
                     print(f"{name}:{start}: not run: {reason or '(no reason given)'}")

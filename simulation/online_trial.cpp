@@ -55,8 +55,8 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-// The task as a plant whose hands act `delay_s` late carries it out.
-void delay_commands(const Task& believed, double delay_s, Task& acted) {
+// The plan as a plant whose hands act `delay_s` late carries it out.
+void delay_commands(const Plan& believed, double delay_s, Plan& acted) {
   acted = believed;
   for (CommandWindow& window : acted.commands) window.start_s += delay_s;
 }
@@ -123,14 +123,14 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
                                 " s");
   if (model.modes != std::vector<std::string>{"empty", "WAM2", "both"})
     throw std::invalid_argument("the task executive needs a model with modes [empty, WAM2, both]");
-  Task task = scripted;
-  TaskExecutive executive(scripted, period);
+  Plan plan = scripted.plan;  // the executive's to change; the scenario stays the plant's
+  TaskExecutive executive(scripted.plan, period);
   auto estimator = make_estimator(options.estimator, discrete, options.estimator_options);
   const bool delayed = options.command_delay_s > 0.0;
-  Task acted;  // what the plant carries out when its commands are delayed
-  if (delayed) delay_commands(task, options.command_delay_s, acted);
-  const Task& plant_task = delayed ? acted : task;
-  auto state = plant.start(plant_task, conditions);
+  Plan acted;  // what the plant carries out when its commands are delayed
+  if (delayed) delay_commands(plan, options.command_delay_s, acted);
+  const Plan& plant_plan = delayed ? acted : plan;
+  auto state = plant.start({plant_plan, scripted.scenario}, conditions);
 
   OnlineTrial trial;
   Trace& trace = trial.trace;
@@ -152,7 +152,7 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     }
     if (faults.glitch_magnitude_m != 0.0 && std::abs(t - faults.glitch_time_s) < 0.5 * period)
       s.position_m.z() -= faults.glitch_magnitude_m;
-    if (delayed) s.command = task.command_at(t);
+    if (delayed) s.command = plan.command_at(t);
     trace.samples.push_back(s);
     for (size_t c : columns.kept) trace.extra_values.push_back(sample.extras[c]);
     if (options.on_sample) options.on_sample(*state);
@@ -162,12 +162,12 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
     trial.estimates.push_back({time_s, e.map_mode, e.mode_probabilities, e.state_mean,
                                e.captured_mass, e.recovered, e.model_fit, e.model_explains_data});
     covariances.push_back(e.state_covariance);
-    executive.update(time_s, e, task);
-    if (delayed) delay_commands(task, options.command_delay_s, acted);  // the plan may have changed
+    executive.update(time_s, e, plan);
+    if (delayed) delay_commands(plan, options.command_delay_s, acted);  // the plan may have changed
     phases.push_back(static_cast<double>(executive.phase()));
   };
   // Columns are resolved once on the first sample, then read at each new row.
-  record(plant.sample(*state, plant_task));
+  record(plant.sample(*state, plant_plan));
   std::vector<TraceColumn> inputs, observations;
   for (const std::string& name : model.input_columns)
     inputs.emplace_back(trace, name, "the plant's trace");
@@ -181,9 +181,9 @@ OnlineTrial run_online_trial(const Plant& plant, double period, const Task& scri
   estimator->initialise(y);
   after_estimate(0.0);
 
-  const long steps = std::lround(std::floor(task.duration_s / period + 1e-9));
+  const long steps = std::lround(std::floor(plan.duration_s / period + 1e-9));
   for (long k = 1; k <= steps; ++k) {
-    record(plant.advance(*state, plant_task, k * period));
+    record(plant.advance(*state, plant_plan, k * period));
     const TraceSample& previous = trace.samples[k - 1];
     const int command =
         previous.command ? model.command_index(std::string(to_string(*previous.command))) : -1;

@@ -74,8 +74,8 @@ struct PlantColumns {
 PlantColumns plant_columns_for_trial(const std::vector<std::string>& plant_columns,
                                      const std::vector<std::string>& trial_columns);
 
-// The plant's sample period must equal the model's step. `task` is the scripted task; the
-// trial's executive plans on a copy of it.
+// The plant's sample period must equal the model's step. `task` is the scripted task: the
+// trial's executive changes a copy of its plan, and the plant alone reads its scenario.
 OnlineTrial run_online_trial(const Plant& plant, double sample_period_s, const Task& task,
                              const DiscreteModel& model, const TrialConditions& conditions,
                              const OnlineTrialOptions& options);

@@ -41,7 +41,7 @@ void add_import_command(CLI::App& app) {
     std::optional<Task> task;
     if (!options->task.empty()) task = TaskConfig::load(options->task).task(options->scenario);
     check_writable(options->output);
-    Trace trace = import_trace(mapping, options->source, task ? &*task : nullptr);
+    Trace trace = import_trace(mapping, options->source, task ? &task->plan : nullptr);
     // What the trace was made from (docs/traces.md); a recording has no plant, seed or mass.
     trace.set_metadata("made_by", "handover import");
     trace.set_metadata("tool_version", tool_version());

@@ -66,7 +66,7 @@ std::string summary_of(const OnlineTrial& trial, const SimulateOptions& o, const
        << "): " << trace.samples.size() << " samples over " << trace.samples.back().time_s
        << " s. True grasp mode: " << modes << ". WAM2's largest distance from its set point was "
        << worst_error * 100.0 << " cm (at " << worst_time << " s). The "
-       << to_string(task.executive.policy) << " task executive "
+       << to_string(task.plan.executive.policy) << " task executive "
        << (trial.decided_at_s ? "decided at " + format_seconds(*trial.decided_at_s)
                               : std::string("never decided"))
        << (trial.decision_reason.empty() ? std::string() : " (" + trial.decision_reason + ")")
@@ -108,7 +108,7 @@ void record_metadata(Trace& trace, const SimulateOptions& o, const std::string& 
   record_file(trace, "task", o.task);
   record_file(trace, "model", o.model);
   trace.set_metadata("estimator", "kbest k=" + std::to_string(o.k));
-  trace.set_metadata("policy", std::string(to_string(task.executive.policy)));
+  trace.set_metadata("policy", std::string(to_string(task.plan.executive.policy)));
   // A replay keeps what its recording was made with, under recorded_<key>.
   for (const auto& [key, value] : recorded)
     if (!key.starts_with("recorded_")) trace.set_metadata("recorded_" + key, value);
@@ -187,7 +187,7 @@ void add_simulate_command(CLI::App& app) {
     }
     if (options->task.empty()) options->task = default_task_path(options->plant);
     Task task = TaskConfig::load(options->task).task(options->scenario);
-    if (!options->policy.empty()) task.executive.policy = *parse_policy(options->policy);
+    if (!options->policy.empty()) task.plan.executive.policy = *parse_policy(options->policy);
     const PlantChoice choice = make_plant(options->plant, options->config);
     // The estimator, like the paper's, knows the mass of the object it is handed.
     if (options->model.empty()) options->model = default_model_path(options->plant);
@@ -212,11 +212,11 @@ void add_simulate_command(CLI::App& app) {
     if (!options->frames.empty()) write_bullet_frames(views, trial.trace, options->frames);
 #endif
     std::cout << summary_of(trial, *options, choice.plant->name(), task) << '\n';
-    if (recording && task.executive.policy == ExecutiveOptions::Policy::estimate_driven &&
+    if (recording && task.plan.executive.policy == ExecutiveOptions::Policy::estimate_driven &&
         trial.decided_at_s)
       std::cout << "Note: a replay cannot follow a changed plan: its set points and hand "
                    "commands are the recording's, whatever the "
-                << to_string(task.executive.policy) << " executive decided at "
+                << to_string(task.plan.executive.policy) << " executive decided at "
                 << format_seconds(*trial.decided_at_s) << " (task outcome "
                 << (trial.outcome ? to_string(*trial.outcome) : "unknown")
                 << " is what the executive would have done, not what the replay shows).\n";

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -59,6 +60,11 @@ void run_plot_script(const PlotScriptRun& run) {
   const ProcessResult result = run_process(argv);
   std::string message = result.error_output;
   while (!message.empty() && message.back() == '\n') message.pop_back();
+  // A crash of the interpreter is named as such, so it is not mistaken for one of handover's.
+  if (result.signal != 0)
+    throw std::runtime_error(python + " running " + run.script + " was killed by signal " +
+                             std::to_string(result.signal) + " (" + ::strsignal(result.signal) +
+                             ")" + (message.empty() ? "" : ": " + message));
   if (result.exit_code != 0)
     throw std::runtime_error(message.empty() ? run.script + " failed with exit code " +
                                                    std::to_string(result.exit_code)

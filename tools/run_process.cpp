@@ -65,7 +65,8 @@ ProcessResult run_process(const std::vector<std::string>& argv) {
   while (::waitpid(child, &status, 0) < 0) {
     if (errno != EINTR) throw system_error("cannot wait for '" + argv[0] + "'", errno);
   }
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + result.signal;
   return result;
 }
 

@@ -8,6 +8,7 @@ namespace handover::cli {
 
 struct ProcessResult {
   int exit_code = 0;         // the program's exit status; 128 + N when killed by signal N
+  int signal = 0;            // N when it was killed by signal N, else 0
   std::string error_output;  // everything it wrote to stderr
 };
 

@@ -27,7 +27,7 @@ std::vector<std::string> wam2_reading_columns();
 // kinematics and position Jacobian (world frame), both set points and the hand command from
 // the task at the reading's time, no true mode (a real arm has none), and the reading's joint
 // angles and torques as the extras of wam2_reading_columns().
-PlantSample wam2_sample(const ArmModel& wam2, const Task& task, const WamReading& reading);
+PlantSample wam2_sample(const ArmModel& wam2, const Plan& plan, const WamReading& reading);
 
 JointVector encoder_angles(const Wam4Parameters& arm, const JointVector& true_angles_rad,
                            const JointVector& offset_rad);
@@ -36,7 +36,7 @@ JointVector encoder_angles(const Wam4Parameters& arm, const JointVector& true_an
 // Joint rates are taken as the WAM's velocity filter delivers them: exact.
 TraceSample encoder_trace_sample(const ArmModel& wam2, const JointVector& measured_angles_rad,
                                  const JointVector& rates_rad_per_s, const EncoderNoise& noise,
-                                 RandomStream& stream, const Task& task, double time_s,
+                                 RandomStream& stream, const Plan& plan, double time_s,
                                  double plant_time_s, GraspMode mode);
 
 }  // namespace handover

@@ -22,7 +22,7 @@ struct PendingOutcome {
   double time_s;
 };
 
-const Trajectory& set_points(const Task& task, int arm) { return arm == 0 ? task.wam1 : task.wam2; }
+const Trajectory& set_points(const Plan& plan, int arm) { return arm == 0 ? plan.wam1 : plan.wam2; }
 
 struct TwoArmState final : PlantState {
   TwoArmState(const TwoArmPlantConfig& config, const TrialConditions& conditions)
@@ -56,22 +56,22 @@ JointVector measured_rates(const TwoArmState& s, int arm) {
   return s.integrator.state().segment<kArmJointCount>(kArmOffset[arm] + kArmJointCount);
 }
 
-void control_tick(TwoArmState& s, const Task& task, double t) {
+void control_tick(TwoArmState& s, const Plan& plan, double t) {
   for (int arm = 0; arm < 2; ++arm)
     s.dynamics.torques_N_m[arm] = s.controllers[arm].tick(
-        set_points(task, arm), measured_angles(s, arm), measured_rates(s, arm), t);
+        set_points(plan, arm), measured_angles(s, arm), measured_rates(s, arm), t);
 }
 
-Eigen::Vector3d initial_object_position(const Task& task, const TwoArmDynamics& dynamics,
+Eigen::Vector3d initial_object_position(const Plan& plan, const TwoArmDynamics& dynamics,
                                         const Eigen::VectorXd& state) {
   for (int arm : {1, 0})
     if (arm == 1 ? dynamics.attachments.wam2 : dynamics.attachments.wam1)
       return dynamics.arm(arm).tool_position_m(state.segment<kArmJointCount>(kArmOffset[arm]));
   // Otherwise it waits on a support at the pick-up point: where WAM1 is sent to close its hand.
-  for (const CommandWindow& window : task.commands)
+  for (const CommandWindow& window : plan.commands)
     if (window.command == HandCommand::WAM1_CLOSE)
-      return task.wam1.sample(window.start_s).position_m;
-  return task.wam1.sample(0.0).position_m;
+      return plan.wam1.sample(window.start_s).position_m;
+  return plan.wam1.sample(0.0).position_m;
 }
 
 }  // namespace
@@ -88,29 +88,30 @@ std::vector<std::string> TwoArmPlant::extra_columns() const {
 
 std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
                                                   const TrialConditions& conditions) const {
+  const Plan& plan = task.plan;
   auto state = std::make_unique<TwoArmState>(config_, conditions);
   TwoArmState& s = *state;
-  require_reachable_task(s.dynamics.arm(0), s.dynamics.arm(1), task, conditions.object_mass_kg,
+  require_reachable_task(s.dynamics.arm(0), s.dynamics.arm(1), plan, conditions.object_mass_kg,
                          "arm plant",
                          "give it a task laid out for its arms (configs/task_arm.yaml)");
   RandomStream parameters(conditions.seed, conditions.trial, RandomPurpose::plant_parameters);
   for (JointVector& offset : s.encoder_offset_rad)
     for (int j = 0; j < kArmJointCount; ++j)
       offset(j) = parameters.normal(0.0, config_.effects.encoder_offset_sigma_rad);
-  s.mode = task.initial_mode;
-  s.dynamics.attachments = attachments_at_start(task.initial_mode);
+  s.mode = task.scenario.initial_mode;
+  s.dynamics.attachments = attachments_at_start(task.scenario.initial_mode);
   s.dynamics.on_support = !s.dynamics.attachments.any();
   // Both arms start at rest with their tools on their first set points (the controllers'
   // errors then settle in the first second).
   Eigen::VectorXd initial = Eigen::VectorXd::Zero(kSize);
   for (int arm = 0; arm < 2; ++arm) {
-    const CompoundSetPoint start = compound_set_point(set_points(task, arm), 0.0);
+    const CompoundSetPoint start = compound_set_point(set_points(plan, arm), 0.0);
     initial.segment<kArmJointCount>(kArmOffset[arm]) = initial_joint_angles(
         s.dynamics.arm(arm), start.position_m, start.q3_rad, ReachabilityOptions{}.seed_rad);
   }
-  initial.segment<3>(kObjectPosition) = initial_object_position(task, s.dynamics, initial);
+  initial.segment<3>(kObjectPosition) = initial_object_position(plan, s.dynamics, initial);
   s.integrator.reset(0.0, initial);
-  control_tick(s, task, 0.0);
+  control_tick(s, plan, 0.0);
   s.next_tick = 1;
   return state;
 }
@@ -125,21 +126,21 @@ std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
 // error test sees the jump in q̈ that CVODE's history does not know (small: the held torques
 // change by K Δx over one tick), and shortens the step if it matters. Trajectory knots need no
 // stop: set points reach the plant only through the sampled controller.
-void TwoArmPlant::do_advance(PlantState& plant_state, const Task& task, double time_s) const {
+void TwoArmPlant::do_advance(PlantState& plant_state, const Plan& plan, double time_s) const {
   auto& s = static_cast<TwoArmState&>(plant_state);
   const double period = config_.control_period_s;
   while (s.integrator.time_s() < time_s) {
     const double now = s.integrator.time_s();
     bool restart = false, caught = false;
-    while (s.windows_scheduled < task.commands.size() &&
-           task.commands[s.windows_scheduled].start_s <= now + kSimultaneous_s) {
-      const CommandWindow& window = task.commands[s.windows_scheduled++];
+    while (s.windows_scheduled < plan.commands.size() &&
+           plan.commands[s.windows_scheduled].start_s <= now + kSimultaneous_s) {
+      const CommandWindow& window = plan.commands[s.windows_scheduled++];
       const double instant =
           std::max(now, window.start_s + s.timing.uniform(0.0, window.duration_s));
       s.pending = PendingOutcome{window.command, instant};
     }
     if (s.pending && s.pending->time_s <= now + kSimultaneous_s) {
-      s.mode = task.outcomes.after(s.pending->command, s.mode);
+      s.mode = s.scenario.outcomes.after(s.pending->command, s.mode);
       const GraspAttachments before = s.dynamics.attachments;
       GraspAttachments& hands = s.dynamics.attachments;
       hands = attachments_after(s.pending->command, s.mode, before);
@@ -152,7 +153,7 @@ void TwoArmPlant::do_advance(PlantState& plant_state, const Task& task, double t
       restart = hands != before;
     }
     if (s.next_tick * period <= now + kSimultaneous_s) {
-      control_tick(s, task, now);
+      control_tick(s, plan, now);
       ++s.next_tick;
       restart = restart || config_.reset_at_control_ticks;
       // Lift-off is checked once a tick: the net force on the object is then still near zero.
@@ -167,7 +168,7 @@ void TwoArmPlant::do_advance(PlantState& plant_state, const Task& task, double t
       s.integrator.reset(now, state);
     }
     double stop =
-        std::min({time_s, s.next_tick * period, task.next_breakpoint_after(now + kSimultaneous_s)});
+        std::min({time_s, s.next_tick * period, plan.next_breakpoint_after(now + kSimultaneous_s)});
     if (s.pending) stop = std::min(stop, s.pending->time_s);
     if (stop > time_s - kSimultaneous_s) stop = time_s;
     s.integrator.advance_to(stop);
@@ -197,13 +198,13 @@ TwoArmSnapshot TwoArmPlant::snapshot(const PlantState& plant_state) const {
   return snapshot;
 }
 
-PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Task& task) const {
+PlantSample TwoArmPlant::do_sample(PlantState& plant_state, const Plan& plan) const {
   auto& s = static_cast<TwoArmState&>(plant_state);
   const TwoArmSnapshot truth = snapshot(s);
   // WAM2's endpoint as its encoders see it, through the forward kinematics: the real driver's
   // sample of the same reading, plus the sensor noise.
   PlantSample out =
-      wam2_sample(s.dynamics.arm(1), task,
+      wam2_sample(s.dynamics.arm(1), plan,
                   {s.time_s, measured_angles(s, 1), measured_rates(s, 1), truth.torques_N_m[1]});
   TraceSample& sample = out.sample;
   for (int i = 0; i < 3; ++i)

@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kSimultaneous_s = 1e-9;
 
-const Trajectory& set_points(const Task& task, int arm) { return arm == 0 ? task.wam1 : task.wam2; }
+const Trajectory& set_points(const Plan& plan, int arm) { return arm == 0 ? plan.wam1 : plan.wam2; }
 
 // A hand's pads: shut or open since when (the target travels at open_gap / 2 per closing time).
 struct PadDrive {
@@ -63,13 +63,13 @@ JointVector measured_angles(const BulletState& s, int arm) {
 
 // Where the object waits: on a table at WAM1's set point where it is sent to close its hand,
 // upright, its faces square to that hand's pads (the tool's y axis, horizontal at q3 = 0).
-Eigen::Isometry3d pick_up_pose(const Task& task, const ArmModel& wam1) {
+Eigen::Isometry3d pick_up_pose(const Plan& plan, const ArmModel& wam1) {
   const CommandWindow* close = nullptr;
-  for (const CommandWindow& window : task.commands)
+  for (const CommandWindow& window : plan.commands)
     if (window.command == HandCommand::WAM1_CLOSE && !close) close = &window;
   if (!close)
     throw std::invalid_argument("bullet plant: the task has no WAM1-CLOSE to pick up the object");
-  const CompoundSetPoint at = compound_set_point(task.wam1, close->start_s);
+  const CompoundSetPoint at = compound_set_point(plan.wam1, close->start_s);
   const JointVector q =
       initial_joint_angles(wam1, at.position_m, at.q3_rad, ReachabilityOptions{}.seed_rad);
   const Eigen::Vector3d pad_axis = wam1.tool_orientation(q) * Eigen::Vector3d::UnitY();
@@ -84,10 +84,10 @@ Eigen::Isometry3d pick_up_pose(const Task& task, const ArmModel& wam1) {
 // As each window opens, the hand is given its command at an instant drawn uniformly over the
 // part of the window that leaves the hand its closing time inside it: the grasp (or release)
 // happens within the window, at a step nobody knows in advance, as the PHA model assumes.
-void issue_commands(BulletState& s, const Task& task, double closing_time_s, double now) {
-  while (s.windows_opened < task.commands.size() &&
-         task.commands[s.windows_opened].start_s <= now + kSimultaneous_s) {
-    const CommandWindow& window = task.commands[s.windows_opened++];
+void issue_commands(BulletState& s, const Plan& plan, double closing_time_s, double now) {
+  while (s.windows_opened < plan.commands.size() &&
+         plan.commands[s.windows_opened].start_s <= now + kSimultaneous_s) {
+    const CommandWindow& window = plan.commands[s.windows_opened++];
     const double latest = std::max(window.duration_s - closing_time_s, 0.0);
     s.due.push_back({commanded_hand(window.command), shuts_hand(window.command),
                      std::max(now, window.start_s + s.timing.uniform(0.0, latest))});
@@ -138,7 +138,7 @@ std::optional<TransferOutcome> BulletPlant::physical_outcome(const Trace& trace)
                           config_.contact_mode.normal_force_threshold_N);
 }
 
-BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
+BulletTrialPhysics BulletPlant::trial_physics(const Scenario& scenario,
                                               const TrialConditions& conditions) const {
   const BulletRandomisation& r = config_.randomisation;
   RandomStream draw(conditions.seed, conditions.trial, RandomPurpose::plant_parameters);
@@ -151,7 +151,7 @@ BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
     force = draw.uniform(r.grip_force_low_N, r.grip_force_high_N);
   physics.object_mass_kg =
       conditions.object_mass_kg * draw.uniform(r.mass_scale_low, r.mass_scale_high);
-  const auto cause = config_.scenarios.find(task.scenario);
+  const auto cause = config_.scenarios.find(scenario.name);
   if (cause != config_.scenarios.end()) {
     physics.encoder_offset_rad[1] += cause->second.wam2_encoder_offset_rad;
     physics.wam1_stuck_closed = cause->second.wam1_stuck_closed;
@@ -163,19 +163,20 @@ BulletTrialPhysics BulletPlant::trial_physics(const Task& task,
 
 std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
                                                   const TrialConditions& conditions) const {
+  const Plan& plan = task.plan;
   if (!(conditions.object_mass_kg > 0.0))
     throw std::invalid_argument("bullet plant: the object needs a positive mass (a rigid body)");
-  if (task.initial_mode != GraspMode::empty)
+  if (task.scenario.initial_mode != GraspMode::empty)
     throw std::invalid_argument(
         "bullet plant: the object starts on its table, so the task's "
         "initial_mode must be empty");
   auto state = std::make_unique<BulletState>(config_, conditions);
   BulletState& s = *state;
-  require_reachable_task(s.models[0], s.models[1], task, conditions.object_mass_kg, "bullet plant",
+  require_reachable_task(s.models[0], s.models[1], plan, conditions.object_mass_kg, "bullet plant",
                          "give it a task laid out for its arms (configs/task_bullet.yaml)");
-  s.physics = trial_physics(task, conditions);
+  s.physics = trial_physics(task.scenario, conditions);
   for (int arm = 0; arm < 2; ++arm) {
-    const CompoundSetPoint start = compound_set_point(set_points(task, arm), 0.0);
+    const CompoundSetPoint start = compound_set_point(set_points(plan, arm), 0.0);
     const JointVector q = initial_joint_angles(s.models[arm], start.position_m, start.q3_rad,
                                                ReachabilityOptions{}.seed_rad);
     HandSettings hand = config_.hand.pads;
@@ -185,7 +186,7 @@ std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
   }
   ObjectSettings object = config_.object;
   object.mass_kg = s.physics.object_mass_kg;
-  const Eigen::Isometry3d pose = pick_up_pose(task, s.models[0]);
+  const Eigen::Isometry3d pose = pick_up_pose(plan, s.models[0]);
   s.scene.add_object(pose, object);
   const double table_top_z = pose.translation().z() - object.half_extents_m.z();
   s.scene.add_support(pose.translation() - object.half_extents_m.z() * Eigen::Vector3d::UnitZ(),
@@ -194,22 +195,22 @@ std::unique_ptr<PlantState> BulletPlant::do_start(const Task& task,
                       config_.support_friction);  // the floor
   for (int arm = 0; arm < 2; ++arm)
     s.scene.set_joint_torques(
-        arm, s.controllers[arm].tick(set_points(task, arm), measured_angles(s, arm),
+        arm, s.controllers[arm].tick(set_points(plan, arm), measured_angles(s, arm),
                                      s.scene.joint_rates_rad_per_s(arm), 0.0));
   return state;
 }
 
-void BulletPlant::do_advance(PlantState& plant_state, const Task& task, double time_s) const {
+void BulletPlant::do_advance(PlantState& plant_state, const Plan& plan, double time_s) const {
   auto& s = static_cast<BulletState&>(plant_state);
   const double period = config_.arms.control_period_s;
   const int steps_per_tick = static_cast<int>(std::lround(period / config_.physics.time_step_s));
   while ((s.ticks + 1) * period <= time_s + kSimultaneous_s) {
     const double now = s.ticks * period;
-    issue_commands(s, task, config_.hand.closing_time_s, now);
+    issue_commands(s, plan, config_.hand.closing_time_s, now);
     drive_pads(s, config_.hand, now);
     for (int arm = 0; arm < 2; ++arm)
       s.scene.set_joint_torques(
-          arm, s.controllers[arm].tick(set_points(task, arm), measured_angles(s, arm),
+          arm, s.controllers[arm].tick(set_points(plan, arm), measured_angles(s, arm),
                                        s.scene.joint_rates_rad_per_s(arm), now));
     for (int k = 0; k < steps_per_tick; ++k) s.scene.step();
     ++s.ticks;
@@ -242,13 +243,13 @@ BulletView BulletPlant::view(const PlantState& plant_state) const {
   return view;
 }
 
-PlantSample BulletPlant::do_sample(PlantState& plant_state, const Task& task) const {
+PlantSample BulletPlant::do_sample(PlantState& plant_state, const Plan& plan) const {
   auto& s = static_cast<BulletState&>(plant_state);
   const BulletSnapshot truth = snapshot(s);
   const JointVector angles = measured_angles(s, 1);
   PlantSample out;
   out.sample = encoder_trace_sample(s.models[1], angles, s.scene.joint_rates_rad_per_s(1),
-                                    config_.arms.noise, s.noise, task, s.time_s,
+                                    config_.arms.noise, s.noise, plan, s.time_s,
                                     s.ticks * config_.arms.control_period_s, truth.mode);
   const Eigen::Quaterniond q(truth.object_pose.linear());
   const Eigen::Vector3d p = truth.object_pose.translation();

@@ -51,15 +51,16 @@ class BulletPlant final : public Plant {
   const BulletPlantConfig& config() const { return config_; }
 
   // The conditions a trial of this scenario runs under (randomisation, then the cause).
-  BulletTrialPhysics trial_physics(const Task& task, const TrialConditions& conditions) const;
+  BulletTrialPhysics trial_physics(const Scenario& scenario,
+                                   const TrialConditions& conditions) const;
   BulletSnapshot snapshot(const PlantState& state) const;
   BulletView view(const PlantState& state) const;
 
  private:
   std::unique_ptr<PlantState> do_start(const Task& task,
                                        const TrialConditions& conditions) const override;
-  void do_advance(PlantState& state, const Task& task, double time_s) const override;
-  PlantSample do_sample(PlantState& state, const Task& task) const override;
+  void do_advance(PlantState& state, const Plan& plan, double time_s) const override;
+  PlantSample do_sample(PlantState& state, const Plan& plan) const override;
 
   BulletPlantConfig config_;
 };

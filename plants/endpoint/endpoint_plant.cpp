@@ -19,8 +19,8 @@ class EndpointOde final : public OdeSystem {
 
   void derivative(double t, const double* y, double* dy) const override {
     const ImpedanceParameters& p = config_.impedance;
-    const Eigen::Vector3d xd1 = task->wam1.sample(t).position_m;
-    const Eigen::Vector3d xd2 = task->wam2.sample(t).position_m;
+    const Eigen::Vector3d xd1 = plan->wam1.sample(t).position_m;
+    const Eigen::Vector3d xd2 = plan->wam2.sample(t).position_m;
     const double mass = total_mass();
     for (int i = 0; i < 3; ++i) {
       const double x = y[i], v = y[3 + i];
@@ -53,7 +53,7 @@ class EndpointOde final : public OdeSystem {
     return true;
   }
 
-  const Task* task = nullptr;
+  const Plan* plan = nullptr;
   GraspMode mode = GraspMode::empty;
 
  private:
@@ -159,36 +159,36 @@ std::unique_ptr<PlantState> EndpointPlant::do_start(const Task& task,
     offset_m[i] = parameters.normal(0.0, config_.effects.encoder_offset_sigma_m);
   auto state = std::make_unique<EndpointState>(config_, conditions, bias_N);
   state->encoder_offset_m = offset_m;
-  state->ode.task = &task;
-  state->ode.mode = task.initial_mode;
+  state->ode.plan = &task.plan;
+  state->ode.mode = task.scenario.initial_mode;
   // Start at rest where the arm would settle, so the run opens without a transient.
   Eigen::VectorXd initial(6);
-  initial << equilibrium(task.initial_mode, task.wam1.sample(0.0).position_m,
-                         task.wam2.sample(0.0).position_m, conditions.object_mass_kg, bias_N),
+  initial << equilibrium(task.scenario.initial_mode, task.plan.wam1.sample(0.0).position_m,
+                         task.plan.wam2.sample(0.0).position_m, conditions.object_mass_kg, bias_N),
       Eigen::Vector3d::Zero();
   state->integrator.reset(0.0, initial);
   return state;
 }
 
-void EndpointPlant::do_advance(PlantState& plant_state, const Task& task, double time_s) const {
+void EndpointPlant::do_advance(PlantState& plant_state, const Plan& plan, double time_s) const {
   auto& s = static_cast<EndpointState&>(plant_state);
-  s.ode.task = &task;
+  s.ode.plan = &plan;
   while (s.integrator.time_s() < time_s) {
     const double now = s.integrator.time_s();
     // A command's window opening: its physical outcome falls at an unknown instant inside it.
-    while (s.windows_scheduled < task.commands.size() &&
-           task.commands[s.windows_scheduled].start_s <= now) {
-      const CommandWindow& window = task.commands[s.windows_scheduled++];
+    while (s.windows_scheduled < plan.commands.size() &&
+           plan.commands[s.windows_scheduled].start_s <= now) {
+      const CommandWindow& window = plan.commands[s.windows_scheduled++];
       const double instant =
           std::max(now, window.start_s + s.timing.uniform(0.0, window.duration_s));
       s.pending = PendingOutcome{window.command, instant};
     }
-    double stop = std::min(time_s, task.next_breakpoint_after(now));
+    double stop = std::min(time_s, plan.next_breakpoint_after(now));
     const bool switches = s.pending && s.pending->time_s <= stop;
     if (switches) stop = std::max(s.pending->time_s, std::nextafter(now, time_s));
     s.integrator.advance_to(stop);
     if (switches) {
-      s.ode.mode = task.outcomes.after(s.pending->command, s.ode.mode);
+      s.ode.mode = s.scenario.outcomes.after(s.pending->command, s.ode.mode);
       s.pending.reset();
     }
     // No step may straddle a discontinuity in the right-hand side: start afresh after each.
@@ -196,7 +196,7 @@ void EndpointPlant::do_advance(PlantState& plant_state, const Task& task, double
   }
 }
 
-PlantSample EndpointPlant::do_sample(PlantState& plant_state, const Task& task) const {
+PlantSample EndpointPlant::do_sample(PlantState& plant_state, const Plan& plan) const {
   auto& s = static_cast<EndpointState&>(plant_state);
   const double t = s.integrator.time_s();
   const auto state = s.integrator.state();
@@ -209,9 +209,9 @@ PlantSample EndpointPlant::do_sample(PlantState& plant_state, const Task& task) 
     sample.velocity_m_per_s[i] =
         state[3 + i] + s.noise.normal(0.0, config_.noise.velocity_sigma_m_per_s);
   }
-  sample.setpoint1_m = task.wam1.sample(t).position_m;
-  sample.setpoint2_m = task.wam2.sample(t).position_m;
-  sample.command = task.command_at(s.time_s);
+  sample.setpoint1_m = plan.wam1.sample(t).position_m;
+  sample.setpoint2_m = plan.wam2.sample(t).position_m;
+  sample.command = plan.command_at(s.time_s);
   sample.mode = s.ode.mode;
   append_true_state(state.head<3>(), state.segment<3>(3), out.extras);
   return out;

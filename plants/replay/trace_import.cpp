@@ -230,7 +230,7 @@ ImportMapping ImportMapping::read(const ConfigMap& root) {
   return mapping;
 }
 
-Trace import_trace(const ImportMapping& mapping, const std::string& source_path, const Task* task) {
+Trace import_trace(const ImportMapping& mapping, const std::string& source_path, const Plan* plan) {
   const CsvTable table = mapping.header ? read_csv(source_path) : read_csv_headerless(source_path);
   const SourceReader source(mapping, table);
   std::vector<double> times = source.numbers(mapping.time);
@@ -290,16 +290,16 @@ Trace import_trace(const ImportMapping& mapping, const std::string& source_path,
   if (mapping.resample_period_s)
     trace = resample(trace, uniform_times(times.front(), times.back(), *mapping.resample_period_s));
 
-  const bool needs_task = !setpoint1 || !setpoint2;
-  if (needs_task && !task)
+  const bool needs_plan = !setpoint1 || !setpoint2;
+  if (needs_plan && !plan)
     throw InputError(
         mapping.file, 0, !setpoint1 ? "columns.xd1_x" : "columns.xd2_x",
         "the recording's set points are not mapped; map xd1_* and xd2_* or give a task file");
-  if (task) {
+  if (plan) {
     for (TraceSample& s : trace.samples) {
-      if (!setpoint1) s.setpoint1_m = task->wam1.sample(s.time_s).position_m;
-      if (!setpoint2) s.setpoint2_m = task->wam2.sample(s.time_s).position_m;
-      if (!mapping.command) s.command = task->command_at(s.time_s);
+      if (!setpoint1) s.setpoint1_m = plan->wam1.sample(s.time_s).position_m;
+      if (!setpoint2) s.setpoint2_m = plan->wam2.sample(s.time_s).position_m;
+      if (!mapping.command) s.command = plan->command_at(s.time_s);
     }
   }
   return trace;

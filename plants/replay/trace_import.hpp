@@ -52,6 +52,6 @@ struct ImportMapping {
 // and the hand commands (from its windows) where the mapping gives none; its time 0 is the
 // trace's time 0. Throws InputError naming the mapping or the source file, line and field.
 Trace import_trace(const ImportMapping& mapping, const std::string& source_path,
-                   const Task* task = nullptr);
+                   const Plan* plan = nullptr);
 
 }  // namespace handover

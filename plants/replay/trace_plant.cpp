@@ -39,7 +39,7 @@ std::unique_ptr<PlantState> TracePlant::do_start(const Task&, const TrialConditi
   return std::make_unique<ReplayState>();
 }
 
-void TracePlant::do_advance(PlantState& state, const Task&, double time_s) const {
+void TracePlant::do_advance(PlantState& state, const Plan&, double time_s) const {
   auto& replay = static_cast<ReplayState&>(state);
   const auto& samples = trace_.samples;
   const auto after =
@@ -54,7 +54,7 @@ void TracePlant::do_advance(PlantState& state, const Task&, double time_s) const
   replay.row = static_cast<size_t>(after - samples.begin());
 }
 
-PlantSample TracePlant::do_sample(PlantState& state, const Task&) const {
+PlantSample TracePlant::do_sample(PlantState& state, const Plan&) const {
   const size_t row = static_cast<ReplayState&>(state).row;
   const size_t width = trace_.extra_columns.size();
   return {trace_.samples[row],

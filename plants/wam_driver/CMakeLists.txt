@@ -5,7 +5,7 @@
 # -DHANDOVER_WITH_LIBBARRETT=ON: libbarrett is GPL-3.0, so handover-wam is GPL-3.0
 # (README.md); nothing else links it.
 target_sources(handover_plants PRIVATE
-  task_handoff.cpp
+  plan_handoff.cpp
   wam_driver_config.cpp
   wam_recording.cpp
 )

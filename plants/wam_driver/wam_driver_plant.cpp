@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "plants/wam_driver/task_handoff.hpp"
+#include "plants/wam_driver/plan_handoff.hpp"
 #include "plants/wam_driver/wam_recording.hpp"
 #include "robot/reachability.hpp"
 
@@ -23,15 +23,15 @@ JointVector joint_vector(const BarrettArm::Joints& joints) {
 // for the newest plan the trial published, and the reading recorded.
 class TickController final : public BarrettArm::Controller {
  public:
-  TickController(const ArmController& controller, double period_s, TaskHandoff& task,
+  TickController(const ArmController& controller, double period_s, PlanHandoff& plan,
                  WamRecorder& recorder)
-      : controller_(controller), period_s_(period_s), task_(task), recorder_(recorder) {}
+      : controller_(controller), period_s_(period_s), plan_(plan), recorder_(recorder) {}
 
   void tick(long index, const BarrettArm::Joints& angles, const BarrettArm::Joints& rates,
             BarrettArm::Joints& torques) noexcept override {
     const double t = static_cast<double>(index) * period_s_;
     const JointVector q = joint_vector(angles), q_rate = joint_vector(rates);
-    const JointTorques tau = controller_.tick(task_.current().wam2, q, q_rate, t);
+    const JointTorques tau = controller_.tick(plan_.current().wam2, q, q_rate, t);
     Eigen::Map<JointVector>(torques.data()) = tau;
     recorder_.push({t, q, q_rate, tau});
   }
@@ -39,17 +39,17 @@ class TickController final : public BarrettArm::Controller {
  private:
   const ArmController& controller_;
   const double period_s_;
-  TaskHandoff& task_;
+  PlanHandoff& plan_;
   WamRecorder& recorder_;
 };
 
 // One trial. Ending it, normally or by an error, hands the arm back to libbarrett's hold.
 struct WamTrial final : PlantState {
-  WamTrial(BarrettArm& barrett_arm, const Task& task, const WamDriverConfig& config,
+  WamTrial(BarrettArm& barrett_arm, const Plan& plan, const WamDriverConfig& config,
            const ArmController& wam2_controller, std::atomic<bool>& in_trial)
       : arm(barrett_arm),
-        handoff(task),
-        recorder(config.recorder_capacity(task.duration_s)),
+        handoff(plan),
+        recorder(config.recorder_capacity(plan.duration_s)),
         controller(wam2_controller, config.control_period_s, handoff, recorder),
         busy(in_trial) {}
   ~WamTrial() override {
@@ -63,7 +63,7 @@ struct WamTrial final : PlantState {
   }
 
   BarrettArm& arm;
-  TaskHandoff handoff;
+  PlanHandoff handoff;
   WamRecorder recorder;
   TickController controller;
   std::atomic<bool>& busy;
@@ -104,7 +104,7 @@ std::vector<std::string> WamDriverPlant::extra_columns() const { return wam2_rea
 
 std::unique_ptr<PlantState> WamDriverPlant::do_start(const Task& task,
                                                      const TrialConditions&) const {
-  const SetPoint start = task.wam2.sample(0.0);
+  const SetPoint start = task.plan.wam2.sample(0.0);
   // Throws, before anything moves, when the start is out of reach.
   const JointVector initial = initial_joint_angles(kinematics_, start.position_m, start.q3_rad,
                                                    ReachabilityOptions{}.seed_rad);
@@ -113,27 +113,27 @@ std::unique_ptr<PlantState> WamDriverPlant::do_start(const Task& task,
   Eigen::Map<JointVector>(angles.data()) = initial;
   arm_->move_to(angles, config_.approach_velocity_rad_per_s,
                 config_.approach_acceleration_rad_per_s2);
-  auto trial = std::make_unique<WamTrial>(*arm_, task, config_, controller_, in_trial_);
+  auto trial = std::make_unique<WamTrial>(*arm_, task.plan, config_, controller_, in_trial_);
   arm_->start(trial->controller);
   wait_for_reading(*trial, 0.0, config_.reading_timeout_s);
   return trial;
 }
 
-void WamDriverPlant::do_advance(PlantState& state, const Task& task, double time_s) const {
+void WamDriverPlant::do_advance(PlantState& state, const Plan& plan, double time_s) const {
   auto& trial = static_cast<WamTrial&>(state);
-  trial.handoff.publish(task);  // the executive may have changed the plan
+  trial.handoff.publish(plan);  // the executive may have changed it
   if (arm_->has_hand())
-    for (HandCommand command : wam2_hand_commands_due(task, state.time_s, time_s))
+    for (HandCommand command : wam2_hand_commands_due(plan, state.time_s, time_s))
       command == HandCommand::WAM2_CLOSE ? arm_->close_hand() : arm_->open_hand();
   wait_for_reading(trial, time_s, config_.reading_timeout_s);
 }
 
-PlantSample WamDriverPlant::do_sample(PlantState& state, const Task& task) const {
+PlantSample WamDriverPlant::do_sample(PlantState& state, const Plan& plan) const {
   const auto& trial = static_cast<const WamTrial&>(state);
   const std::optional<WamReading> reading = trial.recorder.latest_at(state.time_s);
   if (!reading)
     throw std::logic_error("wam plant: no reading at " + std::to_string(state.time_s) + " s");
-  PlantSample sample = wam2_sample(kinematics_, task, *reading);
+  PlantSample sample = wam2_sample(kinematics_, plan, *reading);
   sample.sample.time_s = state.time_s;  // the row's time; the reading's is within a tick of it
   return sample;
 }

@@ -28,8 +28,8 @@ class WamDriverPlant final : public Plant {
  private:
   std::unique_ptr<PlantState> do_start(const Task& task,
                                        const TrialConditions& conditions) const override;
-  void do_advance(PlantState& state, const Task& task, double time_s) const override;
-  PlantSample do_sample(PlantState& state, const Task& task) const override;
+  void do_advance(PlantState& state, const Plan& plan, double time_s) const override;
+  PlantSample do_sample(PlantState& state, const Plan& plan) const override;
 
   WamDriverConfig config_;
   ArmModel kinematics_;       // the trace's forward kinematics: the arm file

@@ -9,9 +9,9 @@ constexpr double kTimeTolerance_s = 1e-9;
 
 }  // namespace
 
-std::vector<HandCommand> wam2_hand_commands_due(const Task& task, double from_s, double to_s) {
+std::vector<HandCommand> wam2_hand_commands_due(const Plan& plan, double from_s, double to_s) {
   std::vector<HandCommand> due;
-  for (const CommandWindow& window : task.commands)
+  for (const CommandWindow& window : plan.commands)
     if (commanded_hand(window.command) == 1 && window.start_s >= from_s - kTimeTolerance_s &&
         window.start_s < to_s - kTimeTolerance_s)
       due.push_back(window.command);

@@ -16,7 +16,7 @@ namespace handover {
 
 // The hand commands for WAM2 (WAM2-OPEN, WAM2-CLOSE) whose windows open in [from_s, to_s): what
 // the driver sends to the BarrettHand as it starts advancing from from_s to to_s.
-std::vector<HandCommand> wam2_hand_commands_due(const Task& task, double from_s, double to_s);
+std::vector<HandCommand> wam2_hand_commands_due(const Plan& plan, double from_s, double to_s);
 
 // Readings pushed by the real-time loop and read by the trial's thread. push() neither locks
 // nor allocates (one writer); readers see every reading pushed before the size they read.

@@ -19,11 +19,11 @@ TEST(TaskConfig, ShippedScenariosHaveMODELmdOutcomes) {
        {Expected{"transfer", both, WAM2, empty}, Expected{"missed", empty, empty, empty},
         Expected{"stuck", both, both, empty}, Expected{"slipped", both, empty, empty}}) {
     const Task task = config.task(e.scenario);
-    GraspMode mode = task.initial_mode;
+    GraspMode mode = task.scenario.initial_mode;
     EXPECT_EQ(mode, empty);
     std::vector<GraspMode> sequence;
-    for (const CommandWindow& window : task.commands) {
-      mode = task.outcomes.after(window.command, mode);
+    for (const CommandWindow& window : task.plan.commands) {
+      mode = task.scenario.outcomes.after(window.command, mode);
       if (window.command != HandCommand::WAM1_CLOSE) sequence.push_back(mode);
     }
     EXPECT_EQ(sequence,
@@ -34,15 +34,15 @@ TEST(TaskConfig, ShippedScenariosHaveMODELmdOutcomes) {
 
 TEST(TaskConfig, StuckReleasesAfterThePullAway) {
   const Task task = TaskConfig::load(kTaskFile).task("stuck");
-  EXPECT_EQ(task.command_at(46.6), HandCommand::WAM2_OPEN);
-  EXPECT_FALSE(task.command_at(55.0).has_value());
+  EXPECT_EQ(task.plan.command_at(46.6), HandCommand::WAM2_OPEN);
+  EXPECT_FALSE(task.plan.command_at(55.0).has_value());
 }
 
 TEST(TaskConfig, CommandWindowsHoldTheirSamples) {
   const Task task = TaskConfig::load(kTaskFile).task("transfer");
   int samples_in_window = 0;
   for (int k = 0; k <= 600; ++k)
-    if (task.command_at(k * 0.1) == HandCommand::WAM2_CLOSE) ++samples_in_window;
+    if (task.plan.command_at(k * 0.1) == HandCommand::WAM2_CLOSE) ++samples_in_window;
   EXPECT_EQ(samples_in_window, 10);
 }
 

@@ -37,12 +37,12 @@ Task excitation_task(bool grasp) {
     waypoints.push_back({start_s + 0.3, next, 0.0});
   }
   Task task;
-  task.wam1 = Trajectory({{0.0, {0.35, 0.0, 0.4}, 0.0}});
-  task.wam2 = Trajectory(waypoints);
-  task.duration_s = 42.0;
+  task.plan.wam1 = Trajectory({{0.0, {0.35, 0.0, 0.4}, 0.0}});
+  task.plan.wam2 = Trajectory(waypoints);
+  task.plan.duration_s = 42.0;
   if (grasp) {
-    task.commands = {{HandCommand::WAM2_CLOSE, 19.45, 1.0}};
-    task.outcomes.set(HandCommand::WAM2_CLOSE, GraspMode::empty, GraspMode::WAM2);
+    task.plan.commands = {{HandCommand::WAM2_CLOSE, 19.45, 1.0}};
+    task.scenario.outcomes.set(HandCommand::WAM2_CLOSE, GraspMode::empty, GraspMode::WAM2);
   }
   return task;
 }

@@ -18,10 +18,10 @@ class ClockPlant final : public Plant {
   std::unique_ptr<PlantState> do_start(const Task&, const TrialConditions&) const override {
     return std::make_unique<State>();
   }
-  void do_advance(PlantState& state, const Task&, double) const override {
+  void do_advance(PlantState& state, const Plan&, double) const override {
     ++static_cast<State&>(state).ticks;
   }
-  PlantSample do_sample(PlantState& state, const Task&) const override {
+  PlantSample do_sample(PlantState& state, const Plan&) const override {
     PlantSample sample;
     sample.sample.time_s = state.time_s;
     sample.extras = {static_cast<double>(static_cast<State&>(state).ticks)};
@@ -31,7 +31,7 @@ class ClockPlant final : public Plant {
 
 TEST(Plant, SimulateSamplesOnTheGridFromZeroToTheEnd) {
   Task task;
-  task.duration_s = 1.0;
+  task.plan.duration_s = 1.0;
   const Trace trace = simulate(ClockPlant(), task, {}, 0.1);
   ASSERT_EQ(trace.samples.size(), 11u);
   for (size_t k = 0; k < trace.samples.size(); ++k) {
@@ -45,9 +45,9 @@ TEST(Plant, RefusesToGoBackInTimeOrBadMass) {
   Task task;
   ClockPlant plant;
   auto state = plant.start(task, {});
-  plant.advance(*state, task, 0.5);
-  EXPECT_THROW(plant.advance(*state, task, 0.5), std::invalid_argument);
-  EXPECT_THROW(plant.advance(*state, task, std::nan("")), std::invalid_argument);
+  plant.advance(*state, task.plan, 0.5);
+  EXPECT_THROW(plant.advance(*state, task.plan, 0.5), std::invalid_argument);
+  EXPECT_THROW(plant.advance(*state, task.plan, std::nan("")), std::invalid_argument);
   TrialConditions negative;
   negative.object_mass_kg = -1.0;
   EXPECT_THROW(plant.start(task, negative), std::invalid_argument);

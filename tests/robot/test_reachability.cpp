@@ -84,7 +84,8 @@ TEST(Reachability, RejectsATwistBeyondItsLimit) {
 
 TEST(Reachability, ShippedTaskIsFeasibleForBothArms) {
   const Task task = TaskConfig::load(kConfigDir + "/task.yaml").task("transfer");
-  for (const auto& [name, trajectory] : {std::pair{"wam1", &task.wam1}, {"wam2", &task.wam2}}) {
+  for (const auto& [name, trajectory] :
+       {std::pair{"wam1", &task.plan.wam1}, {"wam2", &task.plan.wam2}}) {
     const ReachabilitySummary summary = check_reachability(load_arm(name), *trajectory);
     EXPECT_TRUE(summary.feasible) << summary.BriefReport();
   }

@@ -17,31 +17,31 @@ EstimateStep believing(double p_empty, double p_wam2, double p_both) {
 class Executive : public ::testing::Test {
  protected:
   Executive() {
-    scripted = TaskConfig::load(kConfigDir + "/task.yaml").task("transfer");
+    scripted = TaskConfig::load(kConfigDir + "/task.yaml").task("transfer").plan;
     scripted.executive.policy = ExecutiveOptions::Policy::estimate_driven;
-    task = scripted;
+    plan = scripted;
   }
-  Task scripted, task;
+  Plan scripted, plan;  // as written, and as the executive changes it
 };
 
 TEST_F(Executive, WaitsHoldingStillUntilConfident) {
   TaskExecutive executive(scripted, 0.1);
-  executive.update(45.9, believing(0, 0.5, 0.5), task);
+  executive.update(45.9, believing(0, 0.5, 0.5), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::scripted);
-  executive.update(46.0, believing(0, 0.5, 0.5), task);
+  executive.update(46.0, believing(0, 0.5, 0.5), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::waiting);
-  EXPECT_EQ(task.wam2.sample(60.0).position_m, scripted.wam2.sample(46.0).position_m);
-  EXPECT_FALSE(task.command_at(55.0).has_value());  // the scripted WAM2-OPEN waits too
+  EXPECT_EQ(plan.wam2.sample(60.0).position_m, scripted.wam2.sample(46.0).position_m);
+  EXPECT_FALSE(plan.command_at(55.0).has_value());  // the scripted WAM2-OPEN waits too
 }
 
 TEST_F(Executive, DeliversLateByTheTimeTheDecisionTook) {
   TaskExecutive executive(scripted, 0.1);
-  executive.update(46.0, believing(0, 0.5, 0.5), task);
-  executive.update(47.0, believing(0.02, 0.95, 0.03), task);
+  executive.update(46.0, believing(0, 0.5, 0.5), plan);
+  executive.update(47.0, believing(0.02, 0.95, 0.03), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::delivering);
-  EXPECT_NEAR((task.wam2.sample(55.0).position_m - scripted.wam2.sample(54.0).position_m).norm(), 0,
+  EXPECT_NEAR((plan.wam2.sample(55.0).position_m - scripted.wam2.sample(54.0).position_m).norm(), 0,
               1e-12);
-  EXPECT_EQ(task.command_at(55.6), HandCommand::WAM2_OPEN);
+  EXPECT_EQ(plan.command_at(55.6), HandCommand::WAM2_OPEN);
   EXPECT_EQ(*executive.decided_at_s(), 47.0);
 }
 
@@ -49,13 +49,13 @@ TEST_F(Executive, DeliversLateByTheTimeTheDecisionTook) {
 // held: the set points are continuous at the decision (a jump would be a force step on the arm).
 TEST_F(Executive, SetPointsAreContinuousWhereALateDecisionResumesTheScript) {
   for (const EstimateStep& belief : {believing(0.02, 0.95, 0.03), believing(0.6, 0.4, 0.0)}) {
-    Task plan = scripted;
+    Plan edited = scripted;
     TaskExecutive executive(scripted, 0.1);
     for (double t = 46.0; t < 49.95; t += 0.1)
-      executive.update(t, believing(0.3, 0.35, 0.35), plan);
-    executive.update(50.0, belief, plan);
+      executive.update(t, believing(0.3, 0.35, 0.35), edited);
+    executive.update(50.0, belief, edited);
     ASSERT_NE(executive.phase(), ExecutivePhase::waiting);
-    for (const Trajectory* arm : {&plan.wam1, &plan.wam2}) {
+    for (const Trajectory* arm : {&edited.wam1, &edited.wam2}) {
       const Eigen::Vector3d held = arm->sample(49.9).position_m;
       EXPECT_LT((arm->sample(50.0).position_m - held).norm(), 1e-12);
       EXPECT_LT((arm->sample(50.0 + 1e-6).position_m - held).norm(), 1e-9);
@@ -65,12 +65,12 @@ TEST_F(Executive, SetPointsAreContinuousWhereALateDecisionResumesTheScript) {
 
 TEST_F(Executive, AbortsOnBothFromTheNextSample) {
   TaskExecutive executive(scripted, 0.1);
-  executive.update(46.0, believing(0.0, 0.05, 0.95), task);
+  executive.update(46.0, believing(0.0, 0.05, 0.95), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::aborting);
-  EXPECT_FALSE(task.command_at(46.0).has_value());
-  EXPECT_EQ(task.command_at(46.1), HandCommand::WAM2_OPEN);
-  EXPECT_EQ(task.wam2.sample(47.1).position_m, scripted.wam2.sample(46.0).position_m);
-  EXPECT_EQ(task.wam2.sample(60.0).position_m, scripted.executive.wam2_retreat_m);
+  EXPECT_FALSE(plan.command_at(46.0).has_value());
+  EXPECT_EQ(plan.command_at(46.1), HandCommand::WAM2_OPEN);
+  EXPECT_EQ(plan.wam2.sample(47.1).position_m, scripted.wam2.sample(46.0).position_m);
+  EXPECT_EQ(plan.wam2.sample(60.0).position_m, scripted.executive.wam2_retreat_m);
 }
 
 // Data no hypothesis explains (the model-validity alarm): whatever the probabilities say, the
@@ -81,10 +81,10 @@ TEST_F(Executive, AbortsWhenTheModelExplainsNoRecentObservation) {
   confident_but_unexplained.model_explains_data = false;
   confident_but_unexplained.model_fit = 412.0;
   confident_but_unexplained.model_fit_threshold = 97.5;
-  executive.update(46.0, confident_but_unexplained, task);
+  executive.update(46.0, confident_but_unexplained, plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::aborting);
   EXPECT_TRUE(executive.aborted_unexplained());
-  EXPECT_EQ(task.command_at(46.1), HandCommand::WAM2_OPEN);
+  EXPECT_EQ(plan.command_at(46.1), HandCommand::WAM2_OPEN);
   EXPECT_EQ(executive.decision_reason(),
             "aborted: the model explains no recent observation (windowed NIS 412.0 > 97.5; MAP "
             "WAM2, p = 0.990)");
@@ -92,25 +92,25 @@ TEST_F(Executive, AbortsWhenTheModelExplainsNoRecentObservation) {
 
 TEST_F(Executive, SaysWhyItDecided) {
   TaskExecutive executive(scripted, 0.1);
-  executive.update(46.0, believing(0.02, 0.96, 0.02), task);
+  executive.update(46.0, believing(0.02, 0.96, 0.02), plan);
   EXPECT_EQ(executive.decision_reason(), "delivering: p(WAM2) = 0.960");
   EXPECT_FALSE(executive.aborted_unexplained());
 }
 
 TEST_F(Executive, TimeoutDecidesByTheMapMode) {
   TaskExecutive executive(scripted, 0.1);
-  for (double t = 46.0; t < 49.95; t += 0.1) executive.update(t, believing(0.6, 0.4, 0.0), task);
+  for (double t = 46.0; t < 49.95; t += 0.1) executive.update(t, believing(0.6, 0.4, 0.0), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::waiting);
-  executive.update(50.0, believing(0.6, 0.4, 0.0), task);
+  executive.update(50.0, believing(0.6, 0.4, 0.0), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::retreating);
 }
 
 TEST_F(Executive, ScriptedPolicyGoesOnWhateverTheEstimate) {
   scripted.executive.policy = ExecutiveOptions::Policy::scripted;
   TaskExecutive executive(scripted, 0.1);
-  executive.update(46.0, believing(0, 0, 1), task);
+  executive.update(46.0, believing(0, 0, 1), plan);
   EXPECT_EQ(executive.phase(), ExecutivePhase::delivering);
-  EXPECT_EQ(task.wam2.waypoints().size(), scripted.wam2.waypoints().size());
+  EXPECT_EQ(plan.wam2.waypoints().size(), scripted.wam2.waypoints().size());
 }
 
 }  // namespace

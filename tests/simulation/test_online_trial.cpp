@@ -18,7 +18,7 @@ class OnlineTrialTest : public ::testing::Test {
   OnlineTrial run(const std::string& scenario, ExecutiveOptions::Policy policy, double mass,
                   uint64_t trial) const {
     Task task = tasks.task(scenario);
-    task.executive.policy = policy;
+    task.plan.executive.policy = policy;
     const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", mass));
     return run_online_trial(plant, 0.1, task, model, {mass, 17, trial}, {});
   }
@@ -103,7 +103,7 @@ TEST_F(OnlineTrialTest, ADelayedCommandActsLaterButIsRecordedWhenGiven) {
 // trial it watches is the one it would be unwatched.
 TEST_F(OnlineTrialTest, TheObserverSeesThePlantAtEverySample) {
   Task task = tasks.task("transfer");
-  task.duration_s = 5.0;
+  task.plan.duration_s = 5.0;
   const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
   std::vector<double> seen_s;
   OnlineTrialOptions options;
@@ -141,7 +141,7 @@ TEST_F(OnlineTrialTest, ReplayingATrialsTraceReproducesItsEstimate) {
   const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
   const std::vector<std::string> trial_columns = online_trial_columns(model.model);
   Task task = tasks.task("transfer");
-  task.executive.policy = ExecutiveOptions::Policy::estimate_driven;
+  task.plan.executive.policy = ExecutiveOptions::Policy::estimate_driven;
   OnlineTrial replayed = original;
   for (int generation = 1; generation <= 2; ++generation) {
     const TracePlant replay(replayed.trace, "recorded.csv");
@@ -182,7 +182,7 @@ TEST(OnlineTrialBullet, ThePhysicalOutcomeReadsEveryExecutiveBranch) {
         std::tuple{"transfer", ExecutivePhase::delivering, true},
         std::tuple{"missed", ExecutivePhase::retreating, false}}) {
     Task task = tasks.task(scenario);
-    task.executive.policy = ExecutiveOptions::Policy::estimate_driven;
+    task.plan.executive.policy = ExecutiveOptions::Policy::estimate_driven;
     const OnlineTrial trial =
         run_online_trial(plant, plant.config().arms.sample_period_s, task, model, {2.05, 1, 0}, {});
     const int phase_column = trial.trace.extra_column("executive_phase");

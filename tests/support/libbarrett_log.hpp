@@ -20,7 +20,7 @@ inline void write_libbarrett_log(const Trace& trace, const Task& task, const Arm
   JointVector seed(0.0, 0.5, 0.0, 1.5);
   const Eigen::Isometry3d world_to_base = arm.parameters().base_in_world.inverse();
   for (const TraceSample& s : trace.samples) {
-    const SetPoint setpoint = task.wam2.sample(s.time_s);
+    const SetPoint setpoint = task.plan.wam2.sample(s.time_s);
     const auto q = solve_position_inverse_kinematics(arm, s.position_m, setpoint.q3_rad, seed);
     if (!q) throw std::runtime_error("no inverse kinematics at " + std::to_string(s.time_s) + " s");
     seed = *q;

@@ -257,6 +257,16 @@ TEST_F(PlotCommand, SaysWhenMatplotlibIsMissing) {
                  {"matplotlib is not available", "python3-matplotlib"});
 }
 
+TEST_F(PlotCommand, SaysWhenThePlottingInterpreterCrashes) {
+  // A matplotlib that kills its interpreter, as a crash in a native extension would.
+  fs::create_directory(directory_.file("matplotlib"));
+  directory_.write("matplotlib/__init__.py",
+                   "import os, signal\nos.kill(os.getpid(), signal.SIGSEGV)\n");
+  ScopedEnvironment path("PYTHONPATH", directory_.file(""));
+  expect_failure(compare({kData + "/trace.csv", kData + "/trace.csv", "--plot", output_}),
+                 {"plot_compare.py was killed by signal 11 (Segmentation fault)"});
+}
+
 TEST_F(PlotCommand, CompareDrawsBothTracesTheirDifferenceAndTheLag) {
   const ProcessResult result =
       compare({kData + "/trace.csv", kData + "/trace.csv", "--plot", output_});

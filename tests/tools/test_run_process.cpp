@@ -21,7 +21,10 @@ TEST(RunProcess, PassesArgumentsVerbatimWithoutAShell) {
 }
 
 TEST(RunProcess, ReportsASignalAs128PlusItsNumber) {
-  EXPECT_EQ(run_process({"/bin/sh", "-c", "kill -9 $$"}).exit_code, 128 + 9);
+  const ProcessResult killed = run_process({"/bin/sh", "-c", "kill -9 $$"});
+  EXPECT_EQ(killed.exit_code, 128 + 9);
+  EXPECT_EQ(killed.signal, 9);
+  EXPECT_EQ(run_process({"/bin/sh", "-c", "exit 137"}).signal, 0);  // an exit status, no signal
 }
 
 TEST(RunProcess, ThrowsWhenTheProgramCannotBeStarted) {

@@ -98,6 +98,19 @@ for trial in 0 1 2 3; do
   [ "$status" -eq "$expected" ] || fail "--trial $trial exited $status, expected $expected: $(cat trial.txt)"
 done
 
+# The fingerprint follows what the campaign's files say, not where they are: a copy of the
+# model with its paths written another way resumes; the same campaign after its model changed
+# is refused (resuming would mix trials of two models in one estimate).
+mkdir -p moved
+cp "$configs/pha_model.yaml" moved/model.yaml
+sed "s|^model: .*|model: moved/model.yaml|" small.yaml > moved_campaign.yaml
+campaign_ran "$cli" campaign moved_campaign.yaml -o out_a > moved.txt 2>&1 ||
+  fail "a copy of the model, named another way, was refused: $(cat moved.txt)"
+grep -q "(0 run, 4 resumed)" moved.txt || fail "the moved campaign did not resume: $(cat moved.txt)"
+sed -i 's/position_sigma_m: 0.006/position_sigma_m: 0.0015/' moved/model.yaml
+cp -r out_a out_m
+expect_refusal out_m "refusing to resume a different campaign" "$cli" campaign moved_campaign.yaml -o out_m
+
 # Finding 7: CLI suggestions, --version, "not a number".
 "$cli" simulte > cli.txt 2>&1
 [ $? -ne 0 ] && grep -q "did you mean 'simulate'" cli.txt || fail "no suggestion for simulte: $(cat cli.txt)"

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   try {
     check_writable(output);
     Task task = TaskConfig::load(task_file).task(scenario);
-    if (!policy.empty()) task.executive.policy = *parse_policy(policy);
+    if (!policy.empty()) task.plan.executive.policy = *parse_policy(policy);
     const DiscreteModel model = discretise(PhaModel::load(model_file, mass_kg));
     const WamDriverPlant plant(WamDriverConfig::load(driver));
     const OnlineTrial trial =

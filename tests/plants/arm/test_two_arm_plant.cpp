@@ -39,10 +39,10 @@ Task moving_task(GraspMode mode, const Eigen::Vector3d& move_m, double move_star
   std::vector<Waypoint> waypoints = {{0.0, kHandOver_m, 0.0}};
   if (move_start_s > 0.0) waypoints.push_back({move_start_s, kHandOver_m, 0.0});
   waypoints.push_back({move_end_s, end, 0.0});
-  task.wam2 = Trajectory(waypoints);
-  task.wam1 = both_move ? task.wam2 : Trajectory({{0.0, kHandOver_m, 0.0}});
-  task.initial_mode = mode;
-  task.duration_s = duration_s;
+  task.plan.wam2 = Trajectory(waypoints);
+  task.plan.wam1 = both_move ? task.plan.wam2 : Trajectory({{0.0, kHandOver_m, 0.0}});
+  task.scenario.initial_mode = mode;
+  task.plan.duration_s = duration_s;
   return task;
 }
 
@@ -54,9 +54,9 @@ struct Recording {
 Recording run(const TwoArmPlant& plant, const Task& task, double object_mass_kg, double period_s) {
   Recording result;
   auto state = plant.start(task, {object_mass_kg, 1, 0});
-  const long steps = std::lround(task.duration_s / period_s);
+  const long steps = std::lround(task.plan.duration_s / period_s);
   for (long k = 0; k <= steps; ++k) {
-    if (k > 0) plant.advance(*state, task, k * period_s);
+    if (k > 0) plant.advance(*state, task.plan, k * period_s);
     result.time_s.push_back(k * period_s);
     result.truth.push_back(plant.snapshot(*state));
   }
@@ -81,7 +81,7 @@ TEST(TwoArmPlant, ImpedanceEnergyNeverGrowsUnderConstantSetPoints) {
   const Task task = moving_task(GraspMode::empty, {0.03, 0.0, 0.04}, 0.0, 0.2, 6.0, false);
   const Recording result = run(plant, task, 0.0, 0.01);
   const ArmModel wam2(plant.config().wam2);
-  const SetPoint held = task.wam2.sample(1.0);
+  const SetPoint held = task.plan.wam2.sample(1.0);
   double previous = std::numeric_limits<double>::infinity(), start = 0.0;
   for (size_t k = 0; k < result.time_s.size(); ++k) {
     if (result.time_s[k] < 0.2) continue;
@@ -202,7 +202,8 @@ TEST_P(ShippedArmTask, FullRunStaysInsideLimitsAndTracks) {
       ASSERT_TRUE((s.joint_angles_rad[arm].array() > p.lower_limits_rad().array()).all() &&
                   (s.joint_angles_rad[arm].array() < p.upper_limits_rad().array()).all())
           << p.name << " at " << result.time_s[k] << " s";
-      const SetPoint set_point = (arm == 0 ? task.wam1 : task.wam2).sample(result.time_s[k]);
+      const SetPoint set_point =
+          (arm == 0 ? task.plan.wam1 : task.plan.wam2).sample(result.time_s[k]);
       worst_tracking_m =
           std::max(worst_tracking_m, (s.tool_position_m[arm] - set_point.position_m).norm());
     }
@@ -234,9 +235,11 @@ TEST_P(ShippedArmTask, FullRunStaysInsideLimitsAndTracks) {
               worst_tracking_m * 1e3, 100 * largest, stuck ? " (but WAM1's J2 in the tug)" : "");
   if (!stuck) return;
   ASSERT_FALSE(saturated.empty());
-  for (size_t k : saturated)
-    if (result.time_s[k] < released_s)
+  for (size_t k : saturated) {
+    if (result.time_s[k] < released_s) {
       EXPECT_GT(result.truth[k].internal_force_N, 18.0) << result.time_s[k] << " s";
+    }
+  }
   // Up to the saturation, J2's torque grows by the pull's moment: ΔF_internal · tool height
   // (within 25 %: the dragged arm's own weight also leans further out).
   const TwoArmSnapshot& before = result.truth[380];  // 38 s, as the pull begins
@@ -293,7 +296,7 @@ double largest_tool_difference_m(const Recording& a, const Recording& b) {
 
 Task first_seconds_of_transfer() {
   Task task = TaskConfig::load(kConfigDir + "/task_arm.yaml").task("transfer");
-  task.duration_s = 12.0;  // the pick-up, with its grasp change
+  task.plan.duration_s = 12.0;  // the pick-up, with its grasp change
   return task;
 }
 

@@ -29,7 +29,7 @@ struct FramesRun {
 
 FramesRun run_with_frames(const BulletPlant& plant, const std::string& path) {
   Task task = TaskConfig::load(kConfigDir + "/task_bullet.yaml").task("transfer");
-  task.duration_s = 12.0;
+  task.plan.duration_s = 12.0;
   const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
   FramesRun run;
   std::vector<BulletView> views;

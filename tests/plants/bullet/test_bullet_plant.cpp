@@ -26,7 +26,7 @@ Task task(const std::string& scenario) {
 
 TEST(BulletPlant, SameSeedSameTraceOtherSeedOtherTrace) {
   Task pick_up = task("transfer");
-  pick_up.duration_s = 12.0;  // through WAM1's grasp on the table
+  pick_up.plan.duration_s = 12.0;  // through WAM1's grasp on the table
   const double period = plant().config().arms.sample_period_s;
   const Trace first = simulate(plant(), pick_up, {2.05, 7, 3}, period);
   const Trace again = simulate(plant(), pick_up, {2.05, 7, 3}, period);
@@ -55,7 +55,7 @@ TEST(BulletPlant, EachHandActsInsideItsWindowLeavingItsClosingTime) {
   for (uint64_t trial = 0; trial < 6; ++trial) {
     const Task t = task("transfer");
     const Trace trace = simulate(plant(), t, {2.05, 3, trial}, period);
-    for (const CommandWindow& window : t.commands) {
+    for (const CommandWindow& window : t.plan.commands) {
       const double acted = acted_at(trace, commanded_hand(window.command),
                                     shuts_hand(window.command), window.start_s);
       EXPECT_LE(acted, window.start_s + window.duration_s - config.hand.closing_time_s + period)
@@ -84,12 +84,12 @@ TEST_P(BulletScenario, ContactModeFollowsTheExpectedSequence) {
   int checked = 0;
   double longest_window_s = 0.0;
   for (const TraceSample& sample : trace.samples) {
-    GraspMode expected = t.initial_mode;
+    GraspMode expected = t.scenario.initial_mode;
     bool near_change = false;
-    for (const CommandWindow& window : t.commands) {
+    for (const CommandWindow& window : t.plan.commands) {
       if (window.start_s > sample.time_s) break;
       longest_window_s = std::max(longest_window_s, window.duration_s);
-      const GraspMode next = t.outcomes.after(window.command, expected);
+      const GraspMode next = t.scenario.outcomes.after(window.command, expected);
       if (next == expected) continue;
       if (sample.time_s < window.start_s + window.duration_s + allowance_s) near_change = true;
       expected = next;

@@ -28,12 +28,12 @@ EndpointPlantConfig ideal_config() {
 // the mode switch happens at t = 0 to within 1e-9 s, while the arm is at rest.
 Task step_task(GraspMode from, HandCommand command, GraspMode to) {
   Task task;
-  task.wam1 = Trajectory({{0.0, {0.50, 0.00, 0.40}, 0.0}});
-  task.wam2 = Trajectory({{0.0, {0.53, -0.02, 0.41}, 0.0}});
-  task.initial_mode = from;
-  task.commands = {{command, 0.0, 1e-9}};
-  task.outcomes.set(command, from, to);
-  task.duration_s = 10.0;
+  task.plan.wam1 = Trajectory({{0.0, {0.50, 0.00, 0.40}, 0.0}});
+  task.plan.wam2 = Trajectory({{0.0, {0.53, -0.02, 0.41}, 0.0}});
+  task.scenario.initial_mode = from;
+  task.plan.commands = {{command, 0.0, 1e-9}};
+  task.scenario.outcomes.set(command, from, to);
+  task.plan.duration_s = 10.0;
   return task;
 }
 
@@ -77,7 +77,8 @@ TEST_P(EndpointClosedForm, CvodeMatchesTheLinearOdeSolution) {
   const double object_mass = 2.05;
   const Trace trace = simulate(plant, task, {object_mass, 1, 0}, 0.1);
   const ImpedanceParameters& p = plant.config().impedance;
-  const Eigen::Vector3d xd1 = task.wam1.sample(0).position_m, xd2 = task.wam2.sample(0).position_m;
+  const Eigen::Vector3d xd1 = task.plan.wam1.sample(0).position_m,
+                        xd2 = task.plan.wam2.sample(0).position_m;
   ASSERT_EQ(p.gravity_m_per_s2, 9.81);
   const Eigen::Vector3d start = rest_point(c.from, p, xd1, xd2, object_mass);
   const Eigen::Vector3d end = rest_point(c.to, p, xd1, xd2, object_mass);
@@ -108,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(EndpointPlant, SagInModeWam2IsWeightOverStiffness) {
   const EndpointPlant plant(ideal_config());
   Task task = step_task(GraspMode::empty, HandCommand::WAM2_CLOSE, GraspMode::WAM2);
-  task.duration_s = 20.0;
+  task.plan.duration_s = 20.0;
   const Trace trace = simulate(plant, task, {1.175, 1, 0}, 0.1);
   const TraceSample& last = trace.samples.back();
   const double sag = 1.175 * 9.81 / 500.0;
@@ -120,8 +121,8 @@ TEST(EndpointPlant, StateIsContinuousAcrossASwitch) {
   EndpointPlantConfig config = ideal_config();
   const EndpointPlant plant(config);
   Task task = step_task(GraspMode::empty, HandCommand::WAM2_CLOSE, GraspMode::both);
-  task.commands = {{HandCommand::WAM2_CLOSE, 1.0, 0.02}};
-  task.wam2 = Trajectory({{0.0, {0.53, 0, 0.41}, 0}, {2.0, {0.63, 0, 0.41}, 0}});
+  task.plan.commands = {{HandCommand::WAM2_CLOSE, 1.0, 0.02}};
+  task.plan.wam2 = Trajectory({{0.0, {0.53, 0, 0.41}, 0}, {2.0, {0.63, 0, 0.41}, 0}});
   const Trace trace = simulate(plant, task, {2.05, 3, 0}, 0.001);
   // Across the switch, position moves by at most |v| Δt and velocity by at most |a| Δt.
   for (size_t k = 1; k < trace.samples.size(); ++k) {
@@ -160,10 +161,12 @@ TEST_F(ShippedTask, EachScenarioHasItsTrueModeSequence) {
       EXPECT_EQ(collapsed_modes(trace), modes) << scenario << " trial " << trial;
       // Every change of the true mode falls inside a command window (or on the sample after it,
       // when the outcome lands between the window's last sample and its end).
-      for (size_t k = 1; k < trace.samples.size(); ++k)
-        if (trace.samples[k].mode != trace.samples[k - 1].mode)
+      for (size_t k = 1; k < trace.samples.size(); ++k) {
+        if (trace.samples[k].mode != trace.samples[k - 1].mode) {
           EXPECT_TRUE(trace.samples[k - 1].command.has_value() || trace.samples[k].command)
               << scenario << " at " << trace.samples[k].time_s;
+        }
+      }
     }
   }
 }

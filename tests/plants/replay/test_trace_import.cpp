@@ -185,7 +185,7 @@ TEST(TraceImport, TheLibbarrettExampleGivesBackTheSimulatedRun) {
   testing::write_libbarrett_log(run, task, arm, 12.5, log);
 
   const ImportMapping mapping = ImportMapping::load(kConfigDir + "/import/libbarrett_wam4.yaml");
-  const Trace imported = import_trace(mapping, log, &task);
+  const Trace imported = import_trace(mapping, log, &task.plan);
   ASSERT_EQ(imported.samples.size(), run.samples.size());
   EXPECT_EQ(imported.extra_columns.size(), 4u);
   for (size_t k = 0; k < run.samples.size(); ++k) {

@@ -22,7 +22,7 @@ Trace recorded(double first_time_s) {
 TEST(TracePlant, SimulateReplaysTheRecording) {
   const TracePlant plant(recorded(0.0), "rec.csv");
   Task task;
-  task.duration_s = 0.4;
+  task.plan.duration_s = 0.4;
   const Trace replayed = simulate(plant, task, {}, plant.sample_period_s());
   ASSERT_EQ(replayed.samples.size(), 5u);
   EXPECT_EQ(replayed.extra_columns, std::vector<std::string>{"torque_1_N_m"});
@@ -37,16 +37,16 @@ TEST(TracePlant, AdvancingToATimeNotInTheTraceIsAnError) {
   const TracePlant plant(recorded(0.0), "rec.csv");
   const Task task;
   auto state = plant.start(task, {});
-  plant.advance(*state, task, 0.2);  // rows may be skipped
+  plant.advance(*state, task.plan, 0.2);  // rows may be skipped
   try {
-    plant.advance(*state, task, 0.25);
+    plant.advance(*state, task.plan, 0.25);
     FAIL() << "expected an error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "rec.csv");
     EXPECT_EQ(e.field(), "time");
     EXPECT_NE(std::string(e.what()).find("no sample at that time"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(plant.advance(*state, task, 0.5), InputError);  // past the end
+  EXPECT_THROW(plant.advance(*state, task.plan, 0.5), InputError);  // past the end
 }
 
 TEST(TracePlant, ATraceThatDoesNotStartAtZeroIsRejected) {

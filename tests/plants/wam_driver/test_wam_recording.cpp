@@ -4,7 +4,7 @@
 
 #include <thread>
 
-#include "plants/wam_driver/task_handoff.hpp"
+#include "plants/wam_driver/plan_handoff.hpp"
 #include "plants/wam_driver/wam_recording.hpp"
 #include "robot/impedance_controller.hpp"
 #include "robot/reachability.hpp"
@@ -22,11 +22,11 @@ const Task& transfer() {
 TEST(Wam2Sample, IsTheEndpointOfTheReadingWithTheTasksSetPointsAndCommand) {
   const ArmModel wam2(load_wam4_parameters(kConfigDir + "/arm_wam2.yaml"));
   const Task& task = transfer();
-  const CommandWindow& window = task.commands.front();
+  const CommandWindow& window = task.plan.commands.front();
   const double t = window.start_s + 0.5 * window.duration_s;
   const WamReading reading{t, JointVector(0.1, 0.7, -0.3, 1.5), JointVector(0.2, -0.1, 0.3, 0.05),
                            JointTorques(1, 2, 3, 4)};
-  const PlantSample out = wam2_sample(wam2, task, reading);
+  const PlantSample out = wam2_sample(wam2, task.plan, reading);
   const TraceSample& s = out.sample;
   EXPECT_EQ(s.time_s, t);
   EXPECT_EQ(s.position_m, wam2.tool_position_m(reading.joint_angles_rad));
@@ -38,8 +38,8 @@ TEST(Wam2Sample, IsTheEndpointOfTheReadingWithTheTasksSetPointsAndCommand) {
        wam2.tool_position_m(reading.joint_angles_rad - h * reading.joint_rates_rad_per_s)) /
       (2 * h);
   EXPECT_LT((s.velocity_m_per_s - difference).norm(), 1e-8);
-  EXPECT_EQ(s.setpoint1_m, task.wam1.sample(t).position_m);
-  EXPECT_EQ(s.setpoint2_m, task.wam2.sample(t).position_m);
+  EXPECT_EQ(s.setpoint1_m, task.plan.wam1.sample(t).position_m);
+  EXPECT_EQ(s.setpoint2_m, task.plan.wam2.sample(t).position_m);
   EXPECT_EQ(s.command, window.command);
   EXPECT_FALSE(s.mode.has_value());  // a real arm has no true mode
   EXPECT_EQ(out.extras, (std::vector<double>{0.1, 0.7, -0.3, 1.5, 1, 2, 3, 4}));
@@ -50,10 +50,10 @@ TEST(Wam2HandCommandsDue, AdvancingInStepsSendsEachOfWam2sCommandsOnceAtItsWindo
   const Task& task = transfer();
   std::vector<std::pair<HandCommand, double>> sent, expected;
   const double step = 0.1;
-  for (long k = 0; k * step < task.duration_s; ++k)
-    for (HandCommand command : wam2_hand_commands_due(task, k * step, (k + 1) * step))
+  for (long k = 0; k * step < task.plan.duration_s; ++k)
+    for (HandCommand command : wam2_hand_commands_due(task.plan, k * step, (k + 1) * step))
       sent.emplace_back(command, k * step);
-  for (const CommandWindow& window : task.commands)
+  for (const CommandWindow& window : task.plan.commands)
     if (window.command == HandCommand::WAM2_OPEN || window.command == HandCommand::WAM2_CLOSE)
       expected.emplace_back(window.command, window.start_s);
   ASSERT_EQ(sent.size(), expected.size());
@@ -106,11 +106,11 @@ TEST(WamRecorder, AReaderOnAnotherThreadSeesEveryPushedReadingWhole) {
   EXPECT_FALSE(recorder.overflowed());
 }
 
-TEST(TaskHandoff, TheLoopTakesTheNewestPublishedPlanAtItsNextTick) {
-  Task first = transfer();
-  TaskHandoff handoff(first);
+TEST(PlanHandoff, TheLoopTakesTheNewestPublishedPlanAtItsNextTick) {
+  Plan first = transfer().plan;
+  PlanHandoff handoff(first);
   EXPECT_EQ(handoff.current().duration_s, first.duration_s);
-  Task second = first, third = first;
+  Plan second = first, third = first;
   second.duration_s = 10.0;
   third.duration_s = 20.0;
   handoff.publish(second);
@@ -127,12 +127,12 @@ TEST(ArmController, OnTheSetPointAtRestItOnlyCompensatesGravity) {
   const ArmModel wam2(load_wam4_parameters(kConfigDir + "/arm_wam2.yaml"));
   const Task& task = transfer();
   const double t = 12.3;
-  const SetPoint s = task.wam2.sample(t);
+  const SetPoint s = task.plan.wam2.sample(t);
   ASSERT_EQ(s.velocity_m_per_s, Eigen::Vector3d::Zero()) << "pick a time WAM2 is still";
   const JointVector q =
       initial_joint_angles(wam2, s.position_m, s.q3_rad, ReachabilityOptions{}.seed_rad);
   const ArmController controller(load_wam4_parameters(kConfigDir + "/arm_wam2.yaml"), {});
-  const JointTorques torques = controller.tick(task.wam2, q, JointVector::Zero(), t);
+  const JointTorques torques = controller.tick(task.plan.wam2, q, JointVector::Zero(), t);
   EXPECT_LT((torques - wam2.gravity_torques(q)).norm(), 1e-6);
 }
 
