@@ -26,10 +26,12 @@ dynamics:
   # The constant part of the unmodelled effects is a state here (bias_force_state below: the
   # per-trial encoder offsets of about 1 cm at the tool act through the 500 N/m impedance like
   # a constant force of a few N, and gravity-compensation errors), so the process noise only
-  # covers what varies (friction, contact): a fifth of configs/pha_model.yaml's. A large process
-  # noise penalises `both` on quiet data (its softer oscillator per unit mass spreads its
-  # prediction more) and hides the pull-away's evidence (docs/bullet_plant.md).
-  process_acceleration_density_m2_per_s3: 0.005
+  # covers what varies (friction, contact). It is a force (N^2 s), which each mode's mass turns
+  # into an acceleration (q / M^2: 3 kg empty, 3 kg + object holding, 6 kg + object in both),
+  # 0.045 N^2 s being configs/pha_model.yaml's 0.05 m^2/s^3 / 10 at WAM2's bare 3 kg. One
+  # acceleration density for every mode instead would spread the heavier `both`'s prediction
+  # more and count quiet data against it (docs/bullet_plant.md).
+  process_force_density_N2_s: 0.045
   observation_noise:
     position_sigma_m: 0.006
     velocity_sigma_m_per_s: 0.02

@@ -27,6 +27,15 @@ wam2:                     # the recipient, whose grasp mode is estimated
     - {time_s: 0.0,  position_m: [0.55, 0.00, 0.40], q3_rad: 0.0}
     - {time_s: 15.0, position_m: [0.55, 0.00, 0.40], q3_rad: 0.0}
     - {time_s: 33.0, position_m: [0.41, 0.00, 0.35], q3_rad: 0.0}    # 1 cm off WAM1's set point
+    # Two probes, 2 cm along x and back in 0.8 s, after WAM2-CLOSE and after WAM1-OPEN: on this
+    # plant a grasp or a release that changes no force shows nothing while nothing moves, and
+    # WAM2 moves its full 2 cm only if it alone carries what it holds (docs/bullet_plant.md).
+    - {time_s: 34.6, position_m: [0.41, 0.00, 0.35], q3_rad: 0.0}
+    - {time_s: 35.0, position_m: [0.43, 0.00, 0.35], q3_rad: 0.0}
+    - {time_s: 35.4, position_m: [0.41, 0.00, 0.35], q3_rad: 0.0}
+    - {time_s: 36.6, position_m: [0.41, 0.00, 0.35], q3_rad: 0.0}
+    - {time_s: 37.0, position_m: [0.43, 0.00, 0.35], q3_rad: 0.0}
+    - {time_s: 37.4, position_m: [0.41, 0.00, 0.35], q3_rad: 0.0}
     - {time_s: 38.0, position_m: [0.41, 0.00, 0.35], q3_rad: 0.0}
     - {time_s: 46.0, position_m: [0.51, 0.00, 0.35], q3_rad: 0.0}    # pull-away: 10 cm
     - {time_s: 54.0, position_m: [0.50, 0.25, 0.20], q3_rad: 0.0}    # drop-off point

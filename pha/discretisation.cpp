@@ -83,7 +83,7 @@ std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(
         if (m(i, j) != 0.0) components.join(i, j);
   };
   for (const ModeDynamics& d : model.dynamics) couple_states(d.A);
-  couple_states(model.process_noise_density);
+  for (const Eigen::MatrixXd& noise : model.process_noise_density) couple_states(noise);
   couple_states(model.initial_state_covariance);
   for (const auto& reset : model.resets)
     if (reset) {
@@ -114,8 +114,9 @@ std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(
 
 DiscreteModel discretise(const PhaModel& model) {
   DiscreteModel discrete{model, {}, {}};
-  for (const ModeDynamics& d : model.dynamics)
-    discrete.modes.push_back(discretise_mode(d, model.process_noise_density, model.step_s));
+  for (size_t mode = 0; mode < model.dynamics.size(); ++mode)
+    discrete.modes.push_back(
+        discretise_mode(model.dynamics[mode], model.process_noise_density[mode], model.step_s));
   const auto groups = independent_blocks(model);
   if (groups.size() > static_cast<size_t>(kMaxBlocks))
     throw std::invalid_argument("model has " + std::to_string(groups.size()) +

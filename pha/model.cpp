@@ -82,7 +82,7 @@ void add_states(PhaModel& model, const std::vector<std::string>& names, double p
     d.c.tail(extra).setZero();
   }
   grow(model.C, model.observation_size(), n + extra);
-  grow(model.process_noise_density, n + extra, n + extra);
+  for (Eigen::MatrixXd& noise : model.process_noise_density) grow(noise, n + extra, n + extra);
   grow(model.initial_state_covariance, n + extra, n + extra);
   model.initial_state_covariance.diagonal().tail(extra).setConstant(prior_variance);
   model.initial_state_mean.conservativeResize(n + extra);
@@ -97,6 +97,12 @@ void add_states(PhaModel& model, const std::vector<std::string>& names, double p
       grow(reset->Q, n + extra, n + extra);
     }
   for (const std::string& name : names) model.state_names.push_back(name);
+}
+
+// The mass each mode moves: WAM2's endpoint, with the object when it holds it, and WAM1's when
+// both hold it (the arms and the object then move as one body).
+double mode_mass_kg(const ImpedanceParameters& p, double object_mass, int mode) {
+  return p.wam2_mass_kg + (mode != 0 ? object_mass : 0.0) + (mode == 2 ? p.wam1_mass_kg : 0.0);
 }
 
 // The grasp as a mode-entry state (issue 17): in `both` WAM1's impedance force acts through the
@@ -117,7 +123,7 @@ void add_grasp_offset(PhaModel& model, const ConfigMap& map, const ImpedancePara
   const int n = model.state_size();  // the offset's first index
   add_states(model, {"grasp_dx", "grasp_dy", "grasp_dz"}, sigma * sigma);
   const int both = 2;
-  const double both_mass = p.wam2_mass_kg + object_mass + p.wam1_mass_kg;
+  const double both_mass = mode_mass_kg(p, object_mass, both);
   for (int i = 0; i < 3; ++i)
     model.dynamics[both].A(3 + i, n + i) = p.wam1_stiffness_N_per_m[i] / both_mass;
   const int size = model.state_size(), m = model.input_size();
@@ -148,12 +154,34 @@ void add_bias_force_state(PhaModel& model, const ConfigMap& map, const Impedance
   map.reject_unknown_keys();
   const int n = model.state_size();
   add_states(model, {"bias_fx", "bias_fy", "bias_fz"}, sigma * sigma);
+  for (int mode = 0; mode < 3; ++mode)
+    for (int i = 0; i < 3; ++i)
+      model.dynamics[mode].A(3 + i, n + i) = 1.0 / mode_mass_kg(p, object_mass, mode);
+  for (Eigen::MatrixXd& noise : model.process_noise_density)
+    for (int i = 0; i < 3; ++i) noise(n + i, n + i) = walk;
+}
+
+// The process noise of each mode as an acceleration density (m²/s³): either one density for
+// every mode, or a force disturbance density (N²·s, the unmodelled forces: friction, contact)
+// that each mode's mass turns into an acceleration, q_F / M². A force moves the coupled arms
+// and object of `both` less than WAM2's bare endpoint, so `both` expects quieter data.
+std::vector<double> process_acceleration_densities(const ConfigMap& dynamics,
+                                                   const ImpedanceParameters& p,
+                                                   double object_mass) {
+  const bool by_force = dynamics.has("process_force_density_N2_s");
+  if (by_force == dynamics.has("process_acceleration_density_m2_per_s3"))
+    throw dynamics.error(by_force ? "process_force_density_N2_s" : "type",
+                         "give exactly one of process_acceleration_density_m2_per_s3 (the same "
+                         "in every mode) and process_force_density_N2_s (through each mode's "
+                         "mass)");
+  std::vector<double> densities(3);
   for (int mode = 0; mode < 3; ++mode) {
-    const double mass =
-        p.wam2_mass_kg + (mode != 0 ? object_mass : 0.0) + (mode == 2 ? p.wam1_mass_kg : 0.0);
-    for (int i = 0; i < 3; ++i) model.dynamics[mode].A(3 + i, n + i) = 1.0 / mass;
+    const double mass = mode_mass_kg(p, object_mass, mode);
+    densities[mode] =
+        by_force ? dynamics.number("process_force_density_N2_s", kNonNegative) / (mass * mass)
+                 : dynamics.number("process_acceleration_density_m2_per_s3", kNonNegative);
   }
-  for (int i = 0; i < 3; ++i) model.process_noise_density(n + i, n + i) = walk;
+  return densities;
 }
 
 // Eqs. 4-6 of the paper (x_d1 in eq. 6, docs/model.md erratum), per axis, state [x, ẋ] for x,y,z.
@@ -167,8 +195,8 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
   const double object_mass =
       object_mass_kg ? *object_mass_kg : dynamics.number("object_mass_kg", kNonNegative);
   if (object_mass_kg) dynamics.has("object_mass_kg");  // overridden, but still a known key
-  const double acceleration_density =
-      dynamics.number("process_acceleration_density_m2_per_s3", kNonNegative);
+  const std::vector<double> acceleration_density =
+      process_acceleration_densities(dynamics, p, object_mass);
   const Eigen::Vector3d bias_force =
       dynamics.has("bias_force_N") ? dynamics.vector3("bias_force_N") : Eigen::Vector3d::Zero();
   const ConfigMap observation = dynamics.map("observation_noise");
@@ -185,8 +213,10 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
   model.observation_columns = {"pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z"};
   model.dynamics = impedance_mode_dynamics(p, object_mass, bias_force);
   model.C = Eigen::MatrixXd::Identity(6, 6);
-  model.process_noise_density = Eigen::MatrixXd::Zero(6, 6);
-  model.process_noise_density.diagonal().tail<3>().setConstant(acceleration_density);
+  for (const double density : acceleration_density) {
+    model.process_noise_density.push_back(Eigen::MatrixXd::Zero(6, 6));
+    model.process_noise_density.back().diagonal().tail<3>().setConstant(density);
+  }
   model.observation_noise = Eigen::MatrixXd::Zero(6, 6);
   model.observation_noise.diagonal() << Eigen::Vector3d::Constant(position_sigma * position_sigma),
       Eigen::Vector3d::Constant(velocity_sigma * velocity_sigma);
@@ -224,7 +254,8 @@ void build_linear(PhaModel& model, const ConfigMap& dynamics) {
   }
   modes.reject_unknown_keys();
   model.C = dynamics.matrix("C", p, n);
-  model.process_noise_density = dynamics.matrix("process_noise_density", n, n);
+  model.process_noise_density.assign(model.modes.size(),
+                                     dynamics.matrix("process_noise_density", n, n));
   model.observation_noise = dynamics.matrix("observation_noise", p, p);
   const std::vector<double> mean = dynamics.numbers("initial_state_mean", n);
   model.initial_state_mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), n);
@@ -317,7 +348,8 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
     throw dynamics.error("type",
                          "unknown dynamics type '" + type + "'; expected impedance or linear");
   dynamics.reject_unknown_keys();
-  check_symmetric(dynamics, "process_noise_density", model.process_noise_density, false);
+  for (const Eigen::MatrixXd& noise : model.process_noise_density)
+    check_symmetric(dynamics, "process_noise_density", noise, false);
   check_symmetric(dynamics, "observation_noise", model.observation_noise, true);
   // Semi-definite: a state may be known exactly (a mode-entry state before its entry); the
   // observation noise keeps every innovation covariance definite.

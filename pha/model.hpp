@@ -39,14 +39,14 @@ struct ModelValidity {
 
 struct PhaModel {
   std::vector<std::string> modes;
-  std::vector<std::string> commands;             // discrete commands the trace may carry
-  std::vector<std::string> state_names;          // n
-  std::vector<std::string> input_columns;        // m trace columns, zero-order held per step
-  std::vector<std::string> observation_columns;  // p trace columns
-  std::vector<ModeDynamics> dynamics;            // one per mode
-  Eigen::MatrixXd C;                             // p×n
-  Eigen::MatrixXd process_noise_density;         // n×n, continuous-time spectral density Q_c
-  Eigen::MatrixXd observation_noise;             // p×p, R
+  std::vector<std::string> commands;                   // discrete commands the trace may carry
+  std::vector<std::string> state_names;                // n
+  std::vector<std::string> input_columns;              // m trace columns, zero-order held per step
+  std::vector<std::string> observation_columns;        // p trace columns
+  std::vector<ModeDynamics> dynamics;                  // one per mode
+  Eigen::MatrixXd C;                                   // p×n
+  std::vector<Eigen::MatrixXd> process_noise_density;  // per mode: n×n, continuous-time Q_c
+  Eigen::MatrixXd observation_noise;                   // p×p, R
   // transitions[c](from, to): the outcome distribution of command c, applied once per command
   // at a step unknown inside its window of `command_window_steps` steps (docs/model.md).
   std::vector<Eigen::MatrixXd> transitions;

@@ -21,7 +21,7 @@ inline PhaModel scalar_model(const std::vector<double>& drifts, const Eigen::Mat
   model.state_names = {"x"};
   model.observation_columns = {"y"};
   model.C = Eigen::MatrixXd::Ones(1, 1);
-  model.process_noise_density = Eigen::MatrixXd::Ones(1, 1);
+  model.process_noise_density.assign(drifts.size(), Eigen::MatrixXd::Ones(1, 1));
   model.observation_noise = Eigen::MatrixXd::Ones(1, 1);
   model.transitions = {outcome};
   model.no_command_transition = Eigen::MatrixXd::Identity(drifts.size(), drifts.size());

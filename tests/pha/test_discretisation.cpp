@@ -32,8 +32,10 @@ TEST(Discretisation, OneStepEqualsCvodeIntegration) {
   IntegratorOptions tight;
   tight.relative_tolerance = 1e-13;
   tight.absolute_tolerance = 1e-15;
-  for (const ModeDynamics& dynamics : model.dynamics) {
-    const DiscreteMode d = discretise_mode(dynamics, model.process_noise_density, model.step_s);
+  for (size_t mode = 0; mode < model.dynamics.size(); ++mode) {
+    const ModeDynamics& dynamics = model.dynamics[mode];
+    const DiscreteMode d =
+        discretise_mode(dynamics, model.process_noise_density[mode], model.step_s);
     LinearOde ode(dynamics, u);
     CvodeIntegrator integrator(ode, 6, tight);
     integrator.reset(0.0, x0);
@@ -45,8 +47,10 @@ TEST(Discretisation, OneStepEqualsCvodeIntegration) {
 
 TEST(Discretisation, VanLoanEqualsQuadratureOfTheNoiseIntegral) {
   const PhaModel model = PhaModel::load(kModelFile, 2.05);
-  for (const ModeDynamics& dynamics : model.dynamics) {
-    const DiscreteMode d = discretise_mode(dynamics, model.process_noise_density, model.step_s);
+  for (size_t mode = 0; mode < model.dynamics.size(); ++mode) {
+    const ModeDynamics& dynamics = model.dynamics[mode];
+    const Eigen::MatrixXd& noise = model.process_noise_density[mode];
+    const DiscreteMode d = discretise_mode(dynamics, noise, model.step_s);
     // Qd = ∫₀^Δt e^{Aτ} Q_c e^{Aᵀτ} dτ by composite Simpson with 2000 intervals.
     const int intervals = 2000;
     const double h = model.step_s / intervals;
@@ -54,7 +58,7 @@ TEST(Discretisation, VanLoanEqualsQuadratureOfTheNoiseIntegral) {
     for (int i = 0; i <= intervals; ++i) {
       const Eigen::MatrixXd e = (dynamics.A * (i * h)).exp();
       const double weight = (i == 0 || i == intervals) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-      sum += weight * e * model.process_noise_density * e.transpose();
+      sum += weight * e * noise * e.transpose();
     }
     const Eigen::MatrixXd quadrature = sum * h / 3.0;
     EXPECT_LE((quadrature - d.Qd).cwiseAbs().maxCoeff(), 1e-12 * quadrature.norm() + 1e-16);

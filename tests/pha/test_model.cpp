@@ -56,6 +56,30 @@ TEST(PhaModel, RejectsBadFilesNamingTheField) {
             "outside the allowed range (0, inf)");
 }
 
+// A force disturbance density q_F (N²·s) reaches each mode's velocity states as q_F / M², M the
+// mass that mode moves: 3 kg empty, 3 + 1.175 kg holding, 3 + 3 + 1.175 kg when both hold.
+TEST(PhaModel, AForceDensityBecomesEachModesAccelerationDensity) {
+  const std::string text = std::regex_replace(
+      read_text_file(kModelFile), std::regex(R"(process_acceleration_density_m2_per_s3: [0-9.]+)"),
+      "process_force_density_N2_s: 0.9");
+  const PhaModel model = PhaModel::read(ConfigMap::load_text(text, "model.yaml"), 1.175);
+  const double masses[] = {3.0, 3.0 + 1.175, 3.0 + 3.0 + 1.175};
+  for (int mode = 0; mode < 3; ++mode)
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_DOUBLE_EQ(model.process_noise_density[mode](3 + axis, 3 + axis),
+                       0.9 / (masses[mode] * masses[mode]))
+          << model.modes[mode] << " axis " << axis;
+      EXPECT_EQ(model.process_noise_density[mode](axis, axis), 0.0);  // positions: none
+    }
+  EXPECT_NE(error_for("process_acceleration_density_m2_per_s3",
+                      "process_force_density_N2_s: 0.9\n  process_acceleration_density_m2_per_s3")
+                .find("give exactly one of process_acceleration_density_m2_per_s3"),
+            std::string::npos);
+  EXPECT_NE(
+      error_for("process_acceleration_density_m2_per_s3: [0-9.]+", "").find("give exactly one of"),
+      std::string::npos);
+}
+
 const std::string kLinear = R"(
 step_s: 0.5
 modes: [slow, fast]

@@ -90,7 +90,10 @@ TEST(Resets, Table1HoldsForEveryEstimatorWithResets) {
     for (int command = 0; command < 4; ++command)
       for (int from = 0; from < 3; ++from) {
         PhaModel model = PhaModel::load(kConfigDir + "/pha_model_bullet.yaml", 2.05);
+        // Modes that predict alike (dynamics and noise), so the data say nothing.
         for (ModeDynamics& d : model.dynamics) d = model.dynamics[0];
+        for (Eigen::MatrixXd& noise : model.process_noise_density)
+          noise = model.process_noise_density[0];
         model.initial_mode_probabilities.setZero();
         model.initial_mode_probabilities[from] = 1.0;
         const DiscreteModel discrete = discretise(model);
