@@ -9,10 +9,12 @@ add_library(handover_campaign
   campaign_diff.cpp
   campaign_fingerprint.cpp
   campaign_junit.cpp
+  campaign_report.cpp
   campaign_runner.cpp
   distributed_campaign.cpp
   distribution.cpp
   falsification.cpp
+  html.cpp
   index_order.cpp
   junit_xml.cpp
   progress_reporter.cpp

@@ -4,6 +4,8 @@
 add_library(handover_properties
   campaign_config.cpp
   campaign_falsification.cpp
+  campaign_output.cpp
+  campaign_report_html.cpp
   counterexample.cpp
   coverage.cpp
   estimate_signals.cpp

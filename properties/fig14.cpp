@@ -98,6 +98,17 @@ std::string MapErrorByScenario::report(double confidence) const {
   return text.str();
 }
 
+std::vector<ScenarioMapError> MapErrorByScenario::scenarios(double confidence) const {
+  std::vector<ScenarioMapError> found;
+  for (const auto& [scenario, errors] : errors_) {
+    ScenarioMapError row{scenario, errors.count(), errors.mean(), std::nullopt};
+    if (errors.count() >= 2)
+      row.interval = clip_to_support(errors.interval(confidence), 0.0, 100.0);
+    found.push_back(row);
+  }
+  return found;
+}
+
 std::vector<EstimatorVariant> comparison_variants(const EstimatorOptions& base) {
   std::vector<EstimatorVariant> variants;
   for (const int k : {1, 5, 20, 100}) {

@@ -58,10 +58,18 @@ Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
 // details.map_error_percent (the hand-over campaign), per scenario, over trials fed one at a
 // time (errored ones skipped; in index order, for sums that do not depend on timing): the mean
 // and its Student-t interval, cut to [0, 100] %, as printed after the campaign table.
+struct ScenarioMapError {
+  std::string scenario;
+  uint64_t trials = 0;
+  double mean = 0.0;
+  std::optional<MeanInterval> interval;  // cut to [0, 100] %; none under two trials
+};
+
 class MapErrorByScenario {
  public:
   void add(const TrialRecord& record);
   std::string report(double confidence) const;
+  std::vector<ScenarioMapError> scenarios(double confidence) const;  // by scenario name
 
  private:
   std::map<std::string, RunningMean> errors_;

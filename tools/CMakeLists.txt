@@ -10,6 +10,7 @@ add_executable(handover
   command_import.cpp
   command_plot.cpp
   command_plot_frames.cpp
+  command_report.cpp
   command_simulate.cpp
   plot_script.cpp
   run_process.cpp

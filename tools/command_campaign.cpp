@@ -16,6 +16,7 @@
 #include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_falsification.hpp"
+#include "properties/campaign_report_html.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/coverage.hpp"
 #include "properties/failure_traces.hpp"
@@ -66,6 +67,13 @@ TrialParameters with_overrides(TrialParameters parameters,
     }
   }
   return parameters;
+}
+
+// The HTML report beside summary.json, from the finished directory (as `handover report` writes
+// it), after every other file; it only reads them.
+void write_report(const std::string& directory) {
+  const WrittenReport report = write_campaign_report(directory, directory + "/report.html");
+  std::cout << "Report written to " << report.path << ".\n";
 }
 
 void write_junit(const std::string& path, const JUnitTestSuite& suite) {
@@ -137,6 +145,7 @@ void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses
   if (!o.junit.empty())
     write_junit(o.junit, campaign_junit(config.name, *summary,
                                         [](const std::string&) { return std::string(); }));
+  write_report(o.output);
 }
 
 void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
@@ -265,6 +274,7 @@ void run_whole_campaign(const HandoverCampaign& campaign, const CampaignCommandO
                   return worst ? describe(*worst) : std::string();
                 }));
   }
+  write_report(o.output);
   // Trials that threw were recorded and listed (BriefReport); the campaign fails with exit 1,
   // whatever the requirements' verdicts.
   if (!summary->errors.empty())

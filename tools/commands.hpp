@@ -28,6 +28,7 @@ void add_plot_frames_command(CLI::App& app);
 void add_import_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_diff_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 
 }  // namespace handover::cli

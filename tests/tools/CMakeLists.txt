@@ -59,3 +59,8 @@ if(HANDOVER_WITH_MPI)
   set_tests_properties(slurm_campaign PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 400
     PROCESSORS 2 RUN_SERIAL ON)
 endif()
+
+# Issue 21 item 3: the HTML report rendered by headless Chromium and checked in its DOM (skipped,
+# exit 77, where Chromium is missing or cannot start).
+handover_cli_test(cli_report test_report.sh)
+set_tests_properties(cli_report PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
