@@ -54,6 +54,10 @@ transitions:
   WAM1-CLOSE: {empty: [1.0, 0.0, 0.0], WAM2: [0.1, 0.8, 0.1], both: [0.0, 0.0, 1.0]}
   WAM2-OPEN:  {empty: [1.0, 0.0, 0.0], WAM2: [1.0, 0.0, 0.0], both: [1.0, 0.0, 0.0]}
   WAM2-CLOSE: {empty: [0.8, 0.1, 0.1], WAM2: [0.0, 1.0, 0.0], both: [0.0, 0.0, 1.0]}
-  # no_command: steps without a command keep the mode (identity) unless given here.
+  # Steps without a command keep the mode, except that an object WAM2 holds alone may slip out
+  # at any step (0.1 % per step): on contact physics a slip needs no command (a probe can shake
+  # loose a grip at its limit), and without this entry no step outside a command window could
+  # reach `empty` from `WAM2` (docs/bullet_plant.md).
+  no_command: {WAM2: [0.001, 0.999, 0.0]}
 
 initial_mode_probabilities: {empty: 1.0}   # the task starts with WAM2's hand empty

@@ -112,22 +112,27 @@ std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(
   return blocks;
 }
 
-DiscreteModel discretise(const PhaModel& model) {
-  DiscreteModel discrete{model, {}, {}};
-  for (size_t mode = 0; mode < model.dynamics.size(); ++mode)
-    discrete.modes.push_back(
-        discretise_mode(model.dynamics[mode], model.process_noise_density[mode], model.step_s));
+void require_supported_blocks(const PhaModel& model) {
   const auto groups = independent_blocks(model);
   if (groups.size() > static_cast<size_t>(kMaxBlocks))
     throw std::invalid_argument("model has " + std::to_string(groups.size()) +
                                 " independent blocks; at most " + std::to_string(kMaxBlocks));
-  for (const auto& [states, observations] : groups) {
+  for (const auto& [states, observations] : groups)
     if (states.size() > static_cast<size_t>(kMaxBlockSize) ||
         observations.size() > static_cast<size_t>(kMaxBlockSize))
       throw std::invalid_argument("model has a block of " + std::to_string(states.size()) +
                                   " coupled states and " + std::to_string(observations.size()) +
                                   " observations; at most " + std::to_string(kMaxBlockSize) +
                                   " of each are supported");
+}
+
+DiscreteModel discretise(const PhaModel& model) {
+  DiscreteModel discrete{model, {}, {}};
+  for (size_t mode = 0; mode < model.dynamics.size(); ++mode)
+    discrete.modes.push_back(
+        discretise_mode(model.dynamics[mode], model.process_noise_density[mode], model.step_s));
+  require_supported_blocks(model);
+  for (const auto& [states, observations] : independent_blocks(model)) {
     StateBlock block;
     block.states = states;
     block.observations = observations;

@@ -61,4 +61,9 @@ DiscreteMode discretise_mode(const ModeDynamics& dynamics, const Eigen::MatrixXd
 std::vector<std::pair<std::vector<int>, std::vector<int>>> independent_blocks(
     const PhaModel& model);
 
+// Throws std::invalid_argument naming the limit when the model's blocks are more than
+// kMaxBlocks or one holds more than kMaxBlockSize states or observations (what the estimators'
+// fixed-size storage supports); PhaModel::read calls it, so a model file learns it at its line.
+void require_supported_blocks(const PhaModel& model);
+
 }  // namespace handover

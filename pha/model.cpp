@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/impedance_parameters.hpp"
+#include "pha/discretisation.hpp"
 #include "pha/impedance_dynamics.hpp"
 
 namespace handover {
@@ -394,6 +395,11 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
     validity.reject_unknown_keys();
   }
   root.reject_unknown_keys();
+  try {
+    require_supported_blocks(model);
+  } catch (const std::invalid_argument& error) {
+    throw root.error("dynamics", error.what());
+  }
   return model;
 }
 

@@ -4,7 +4,7 @@
 #include "properties/campaign_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  handover::fuzz::parse_rejecting_politely([&] {
+  handover::fuzz::parse_rejecting_politely(HANDOVER_CONFIG_DIR "/campaigns/fuzz.yaml", [&] {
     handover::CampaignConfig::parse(handover::fuzz::as_text(data, size),
                                     HANDOVER_CONFIG_DIR "/campaigns/fuzz.yaml");
   });

@@ -6,7 +6,7 @@
 #include "pha/model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  handover::fuzz::parse_rejecting_politely([&] {
+  handover::fuzz::parse_rejecting_politely("fuzz.yaml", [&] {
     const handover::PhaModel model = handover::PhaModel::read(
         handover::ConfigMap::load_text(handover::fuzz::as_text(data, size), "fuzz.yaml"));
     handover::discretise(model);

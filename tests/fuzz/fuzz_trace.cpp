@@ -4,6 +4,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   handover::fuzz::parse_rejecting_politely(
-      [&] { handover::parse_trace(handover::fuzz::as_text(data, size), "fuzz.csv"); });
+      "fuzz.csv", [&] { handover::parse_trace(handover::fuzz::as_text(data, size), "fuzz.csv"); });
   return 0;
 }

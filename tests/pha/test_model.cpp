@@ -80,6 +80,42 @@ TEST(PhaModel, AForceDensityBecomesEachModesAccelerationDensity) {
       std::string::npos);
 }
 
+// Seven independent states are one block more than the estimators store: the model file is
+// told at read, with its name and key, not later by the discretisation without either.
+TEST(PhaModel, RejectsMoreBlocksThanTheEstimatorsSupportAtRead) {
+  auto list = [](const std::string& prefix) {
+    std::string names;
+    for (int i = 0; i < 7; ++i) names += (i ? ", " : "") + prefix + std::to_string(i);
+    return "[" + names + "]";
+  };
+  auto identity = [](double value) {
+    std::string rows;
+    for (int i = 0; i < 7; ++i) {
+      std::string row;
+      for (int j = 0; j < 7; ++j) row += (j ? ", " : "") + std::string(i == j ? "V" : "0");
+      rows += (i ? ", " : "") + ("[" + row + "]");
+    }
+    return std::regex_replace("[" + rows + "]", std::regex("V"), std::to_string(value));
+  };
+  const std::string text =
+      "step_s: 0.1\nmodes: [only]\ndynamics:\n  type: linear\n  states: " + list("s") +
+      "\n  observations: " + list("o") + "\n  modes:\n    only: {A: " + identity(-1.0) +
+      "}\n  C: " + identity(1.0) + "\n  process_noise_density: " + identity(0.01) +
+      "\n  observation_noise: " + identity(1.0) +
+      "\n  initial_state_mean: [0, 0, 0, 0, 0, 0, 0]\n"
+      "  initial_state_covariance: " +
+      identity(1.0) + "\ntransitions: {}\ninitial_mode_probabilities: {only: 1.0}\n";
+  try {
+    PhaModel::read(ConfigMap::load_text(text, "seven.yaml"));
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), "seven.yaml");
+    EXPECT_EQ(error.field(), "dynamics");
+    EXPECT_NE(std::string(error.what()).find("7 independent blocks; at most 6"), std::string::npos)
+        << error.what();
+  }
+}
+
 const std::string kLinear = R"(
 step_s: 0.5
 modes: [slow, fast]

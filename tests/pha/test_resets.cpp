@@ -94,6 +94,7 @@ TEST(Resets, Table1HoldsForEveryEstimatorWithResets) {
         for (ModeDynamics& d : model.dynamics) d = model.dynamics[0];
         for (Eigen::MatrixXd& noise : model.process_noise_density)
           noise = model.process_noise_density[0];
+        model.no_command_transition.setIdentity();  // Table 1 alone (no slip hazard)
         model.initial_mode_probabilities.setZero();
         model.initial_mode_probabilities[from] = 1.0;
         const DiscreteModel discrete = discretise(model);
