@@ -145,7 +145,8 @@ void add_fig14_command(CLI::App& app) {
               << " trials per cell, " << options->estimator
               << " (k = " << options->estimator_options.k
               << "): mean % of steps with MAP mode != true mode [" << options->confidence * 100
-              << " % interval]\n"
+              << " % Student-t interval of the mean, cut to [0, 100] %"
+              << (options->trials < 10 ? "; under 10 trials it is wide and often cut" : "") << "]\n"
               << summary.table() << "Wall time " << summary.wall_time_s << " s; written to "
               << *output << ".\n";
   });
