@@ -47,13 +47,16 @@ ConfigMap ConfigMap::load_file(const std::string& path) {
   return load_text(read_text_file(path), path);
 }
 
-ConfigMap ConfigMap::load_text(const std::string& text, const std::string& name) {
-  YAML::Node root;
+YAML::Node parse_yaml(const std::string& text, const std::string& name) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }
+}
+
+ConfigMap ConfigMap::load_text(const std::string& text, const std::string& name) {
+  const YAML::Node root = parse_yaml(text, name);
   if (!root.IsMap()) throw InputError(name, 0, "", "expected a YAML mapping at the top level");
   return ConfigMap(root, std::make_shared<const std::string>(name), "");
 }

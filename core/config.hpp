@@ -72,6 +72,9 @@ class ConfigMap {
   mutable std::set<std::string> used_;
 };
 
+// A YAML document's node tree; malformed YAML throws InputError at `name` and its line.
+YAML::Node parse_yaml(const std::string& text, const std::string& name);
+
 // The parsed content of a YAML document as one line: maps with their keys sorted, sequences,
 // scalars quoted; comments, layout and key order do not show (what identifies a config).
 std::string canonical_yaml(const YAML::Node& node);

@@ -175,13 +175,15 @@ std::vector<double> process_acceleration_densities(const ConfigMap& dynamics,
                          "give exactly one of process_acceleration_density_m2_per_s3 (the same "
                          "in every mode) and process_force_density_N2_s (through each mode's "
                          "mass)");
-  std::vector<double> densities(3);
-  for (int mode = 0; mode < 3; ++mode) {
-    const double mass = mode_mass_kg(p, object_mass, mode);
-    densities[mode] =
-        by_force ? dynamics.number("process_force_density_N2_s", kNonNegative) / (mass * mass)
-                 : dynamics.number("process_acceleration_density_m2_per_s3", kNonNegative);
-  }
+  const double density = dynamics.number(
+      by_force ? "process_force_density_N2_s" : "process_acceleration_density_m2_per_s3",
+      kNonNegative);
+  std::vector<double> densities(3, density);
+  if (by_force)
+    for (int mode = 0; mode < 3; ++mode) {
+      const double mass = mode_mass_kg(p, object_mass, mode);
+      densities[mode] /= mass * mass;
+    }
   return densities;
 }
 

@@ -67,6 +67,13 @@ Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
   return summary;
 }
 
+std::string map_error_interval_wording(double confidence, bool under_ten_trials) {
+  std::ostringstream text;
+  text << 100.0 * confidence << " % Student-t interval of the mean, cut to [0, 100] %";
+  if (under_ten_trials) text << " (under 10 trials it is wide and often cut)";
+  return text.str();
+}
+
 void MapErrorByScenario::add(const TrialRecord& record) {
   if (is_error(record.outcome)) return;
   const nlohmann::json& details = record.outcome.details;
@@ -76,12 +83,10 @@ void MapErrorByScenario::add(const TrialRecord& record) {
 
 std::string MapErrorByScenario::report(double confidence) const {
   std::ostringstream text;
-  text << "MAP mode wrong (% of steps, Fig. 14): mean over trials, " << 100.0 * confidence
-       << " % Student-t interval of the mean, cut to [0, 100] %";
   const bool few = std::any_of(errors_.begin(), errors_.end(),
                                [](const auto& scenario) { return scenario.second.count() < 10; });
-  if (few) text << " (under 10 trials it is wide and often cut)";
-  text << "\n";
+  text << "MAP mode wrong (% of steps, Fig. 14): mean over trials, "
+       << map_error_interval_wording(confidence, few) << "\n";
   for (const auto& [scenario, errors] : errors_) {
     char line[160];
     if (errors.count() < 2) {

@@ -54,6 +54,10 @@ Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
                                 const Fig14Options& options,
                                 std::optional<size_t> variant = std::nullopt);
 
+// How a Fig. 14 mean's interval is named wherever one is printed: "95 % Student-t interval of
+// the mean, cut to [0, 100] %", with a warning when a cell has fewer than 10 trials.
+std::string map_error_interval_wording(double confidence, bool under_ten_trials);
+
 // The Fig. 14 quantity of any campaign whose trials record details.scenario and
 // details.map_error_percent (the hand-over campaign), per scenario, over trials fed one at a
 // time (errored ones skipped; in index order, for sums that do not depend on timing): the mean

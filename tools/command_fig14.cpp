@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "plants/plant_factory.hpp"
+#include "properties/fig14.hpp"
 #include "properties/fig14_campaign.hpp"
 #include "tools/commands.hpp"
 
@@ -144,9 +145,8 @@ void add_fig14_command(CLI::App& app) {
     std::cout << "Fig. 14 on the " << *plant_name << " plant, " << options->trials
               << " trials per cell, " << options->estimator
               << " (k = " << options->estimator_options.k
-              << "): mean % of steps with MAP mode != true mode [" << options->confidence * 100
-              << " % Student-t interval of the mean, cut to [0, 100] %"
-              << (options->trials < 10 ? "; under 10 trials it is wide and often cut" : "") << "]\n"
+              << "): mean % of steps with MAP mode != true mode ["
+              << map_error_interval_wording(options->confidence, options->trials < 10) << "]\n"
               << summary.table() << "Wall time " << summary.wall_time_s << " s; written to "
               << *output << ".\n";
   });
