@@ -3,7 +3,7 @@ handover_test(test_tools
   SOURCES test_command_plot.cpp test_run_process.cpp ${PROJECT_SOURCE_DIR}/tools/run_process.cpp
   LIBRARIES handover::core)
 target_compile_definitions(test_tools PRIVATE HANDOVER_CLI="$<TARGET_FILE:handover>"
-  HANDOVER_PYTHON="${HANDOVER_PYTHON}"
+  HANDOVER_PYTHON="${HANDOVER_PYTHON}" HANDOVER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   HANDOVER_PNG_COLOURS="${CMAKE_CURRENT_SOURCE_DIR}/png_colours.py")
 add_dependencies(test_tools handover)
 

@@ -21,8 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kData = HANDOVER_TEST_DATA_DIR;
+const std::string kConfigs = HANDOVER_CONFIG_DIR;
 // Colours the figures draw in (matplotlib's tab10 and the probability areas' blends).
-const std::string kBlue = "1f77b4", kGreen = "2ca02c", kRed = "d62728";
+const std::string kBlue = "1f77b4", kGreen = "2ca02c", kRed = "d62728", kOrange = "ff7f0e";
 const std::string kBothFill = "ff9232", kWam2Fill = "418bbf";
 
 struct PixelSize {
@@ -48,10 +49,11 @@ std::optional<PixelSize> png_size(const std::string& path) {
 }
 
 // What a figure drew, read back by tests/tools/png_colours.py: the fraction of pixels of each
-// colour asked for, and of inked pixels (not white or pale).
+// colour asked for, of inked pixels (not white or pale), and of inked pixels on the edge.
 struct Ink {
   std::vector<double> colours;
   double inked = 0.0;
+  double edge_inked = 0.0;  // 0 unless something is cut off by the edge of the picture
 };
 
 // Sets an environment variable for one test (the CLI's children inherit it).
@@ -124,10 +126,12 @@ class PlotCommand : public ::testing::Test {
     std::ifstream in(listing);
     Ink out;
     for (double value; in >> value;) out.colours.push_back(value);
-    if (out.colours.size() != colours.size() + 1) {
+    if (out.colours.size() != colours.size() + 2) {
       ADD_FAILURE() << "png_colours.py listed " << out.colours.size() << " numbers";
       return out;
     }
+    out.edge_inked = out.colours.back();
+    out.colours.pop_back();
     out.inked = out.colours.back();
     out.colours.pop_back();
     return out;
@@ -173,14 +177,17 @@ TEST_F(PlotCommand, DrawsFig14FromSeveralFiles) {
   EXPECT_GT(drawn.inked, 0.01);
 }
 
+// A campaign's picture is 1.8 in plus 0.3 in per property tall; robustness panels add 0.5 in
+// plus 2.1 in per line of four.
 TEST_F(PlotCommand, DrawsACampaignWithRobustness) {
   const ProcessResult result = plot({"campaign", kData + "/campaign", "-o", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
-  EXPECT_EQ(png_size(output_), (PixelSize{1200, 700}));
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 500}));
   const Ink drawn = ink({kBlue, kRed});  // the probability bars and the failing robustness
   EXPECT_GT(drawn.colours[0], 0.01);
   EXPECT_GT(drawn.colours[1], 0.002);
   EXPECT_GT(drawn.inked, 0.03);
+  EXPECT_EQ(drawn.edge_inked, 0.0);
 }
 
 TEST_F(PlotCommand, DrawsACampaignWithoutATrialLog) {
@@ -188,8 +195,28 @@ TEST_F(PlotCommand, DrawsACampaignWithoutATrialLog) {
   fs::copy_file(kData + "/campaign/summary.json", directory_.file("campaign/summary.json"));
   const ProcessResult result = plot({"campaign", directory_.file("campaign"), "-o", output_});
   ASSERT_EQ(result.exit_code, 0) << result.error_output;
-  EXPECT_EQ(png_size(output_), (PixelSize{1200, 700}));
-  EXPECT_GT(ink({kBlue}).colours[0], 0.001);  // the probability bars, from the summary alone
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 240}));  // no robustness panels
+  const Ink drawn = ink({kBlue, kRed});
+  EXPECT_GT(drawn.colours[0], 0.003);  // the probability bars, from the summary alone
+  EXPECT_LT(drawn.colours[1], 0.0005);
+}
+
+// The default campaign as a user plots it (issue 21): 21 properties, 8 of them with robustness,
+// 5 requirements (4 met, 1 undecided); matplotlib says nothing (it warns when a layout does
+// not fit) and nothing is cut off at the edges.
+TEST_F(PlotCommand, DrawsTheDefaultCampaignWithoutAWord) {
+  const std::string campaign = directory_.file("default");
+  const ProcessResult ran = cli("campaign", {kConfigs + "/campaigns/default.yaml", "-o", campaign});
+  ASSERT_EQ(ran.exit_code, 3) << ran.error_output;  // a requirement undecided at 200 trials
+  const ProcessResult result = plot({"campaign", campaign, "-o", output_});
+  ASSERT_EQ(result.exit_code, 0) << result.error_output;
+  EXPECT_EQ(result.error_output, "");
+  EXPECT_EQ(png_size(output_), (PixelSize{1200, 1280}));  // 1.8 + 0.3 * 21 + 0.5 + 2.1 * 2 in
+  const Ink drawn = ink({kGreen, kOrange, kRed});
+  EXPECT_GT(drawn.colours[0], 0.0005);  // the met requirements
+  EXPECT_GT(drawn.colours[1], 0.0002);  // the undecided one
+  EXPECT_GT(drawn.colours[2], 0.002);   // robustness of failing trials
+  EXPECT_EQ(drawn.edge_inked, 0.0);
 }
 
 TEST_F(PlotCommand, RejectsAMissingInput) {
