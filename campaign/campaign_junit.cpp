@@ -19,6 +19,15 @@ std::string counts(uint64_t successes, uint64_t trials, double estimate,
   return text;
 }
 
+// "mean 1.69 over 20 trials (95% interval [1.43, 1.94])", of a requirement on a mean.
+std::string mean_over(const RequirementResult& result, double confidence) {
+  char text[160];
+  std::snprintf(text, sizeof text, "mean %.2f over %llu trials (%g%% interval [%.2f, %.2f])",
+                result.estimate, static_cast<unsigned long long>(result.trials), 100.0 * confidence,
+                result.interval.lower, result.interval.upper);
+  return text;
+}
+
 // A failure's body: the counts, then the worst counterexample when there is one.
 std::string failure_text(const std::string& counted, const std::string& counterexample) {
   return counted + "\n" + (counterexample.empty() ? "No trial failed it." : counterexample) + "\n";
@@ -31,8 +40,9 @@ JUnitTestCase requirement_case(const std::string& name, const RequirementResult&
   c.classname = name;
   const std::string explanation = result.explanation(confidence);
   const std::string counted =
-      result.trials == 0
-          ? "No trial reported " + result.requirement.property + "."
+      result.trials == 0 ? "No trial reported " + result.requirement.property + "."
+      : result.of_mean
+          ? mean_over(result, confidence)
           : counts(result.successes, result.trials, result.estimate, result.interval, confidence);
   if (result.verdict == RequirementVerdict::met) {
     c.text = explanation + "\n" + counted + "\n";
@@ -41,7 +51,9 @@ JUnitTestCase requirement_case(const std::string& name, const RequirementResult&
   c.result = JUnitTestCase::Result::failure;
   c.type = to_string(result.verdict);
   c.message = explanation;
-  c.text = failure_text(counted, counterexample(result.requirement.property));
+  // A mean fails as a whole, not in a trial.
+  c.text = result.of_mean ? counted + "\n"
+                          : failure_text(counted, counterexample(result.requirement.property));
   return c;
 }
 

@@ -16,8 +16,8 @@ namespace {
 
 std::string count_text(uint64_t value) { return std::to_string(value); }
 
-std::string interval_text(double lower, double upper) {
-  return "[" + fixed(lower, 4) + ", " + fixed(upper, 4) + "]";
+std::string interval_text(double lower, double upper, int digits = 4) {
+  return "[" + fixed(lower, digits) + ", " + fixed(upper, digits) + "]";
 }
 
 std::string threshold_text(double threshold) {
@@ -147,12 +147,14 @@ std::string overview_section_html(const ReportJson& summary, const ReportJson& t
   return html + "</table>\n</section>\n";
 }
 
-std::string requirements_section_html(const ReportJson& summary) {
+std::string requirements_section_html(const ReportJson& summary, bool percent) {
   if (!summary.value.contains("requirements")) return "";
   const nlohmann::json& list = summary.value["requirements"];
   if (!list.is_array()) throw InputError(summary.path, 0, "requirements", "expected a list");
   std::map<std::string, int> counts;
   std::string rows;
+  const int digits = percent ? 2 : 4;
+  const std::string unit = percent ? " %" : "";
   for (size_t i = 0; i < list.size(); ++i) {
     const nlohmann::json& r = list[i];
     const std::string field = "requirements[" + std::to_string(i) + "]";
@@ -170,13 +172,16 @@ std::string requirements_section_html(const ReportJson& summary) {
     if (verdict == "undecided") {
       const nlohmann::json& more = report_field(summary, r, "trials_to_decide", field);
       decide = more.is_number() ? "about " + more.dump() + " more trials would decide it"
-                                : "more trials at this rate cannot decide it";
+                                : std::string("more trials at this ") +
+                                      (percent ? "mean and spread" : "rate") + " cannot decide it";
     }
     rows += "<tr data-requirement=\"" + escape_html(property) + "\" data-verdict=\"" +
             escape_html(verdict) + "\"><td><code>" + escape_html(property) + "</code> " +
-            (at_least ? "&ge; " : "&le; ") + threshold_text(threshold) + "</td><td class=\"num\">" +
-            fixed(estimate, 4) + "</td><td class=\"num\">" + interval_text(lower, upper) +
-            "</td><td>" + interval_svg(estimate, lower, upper, threshold) +
+            (at_least ? "&ge; " : "&le; ") + threshold_text(threshold) + unit +
+            "</td><td class=\"num\">" + fixed(estimate, digits) + unit + "</td><td class=\"num\">" +
+            interval_text(lower, upper, digits) + "</td><td>" +
+            interval_svg(estimate, lower, upper, threshold,
+                         percent ? std::max(2.0 * threshold, 1.0) : 1.0) +
             "</td><td class=\"verdict " + escape_html(verdict) + "\">" + escape_html(verdict) +
             "</td><td>" + escape_html(decide) + "</td></tr>\n";
   }

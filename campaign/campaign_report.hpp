@@ -33,9 +33,11 @@ std::string report_string(const ReportJson& file, const nlohmann::json& object,
 // confidence and timing (timing.json when present).
 std::string overview_section_html(const ReportJson& summary, const ReportJson& timing,
                                   const ReportJson& campaign);
-// <section id="requirements">: a row per requirement (data-requirement, data-verdict) and the
-// counts of each verdict; empty when the campaign has none.
-std::string requirements_section_html(const ReportJson& summary);
+// <section id="requirements">: a row per requirement of `file`'s "requirements" (summary.json's,
+// or fig14.json's with `percent`: on means in % of steps, drawn on [0, twice the threshold])
+// with data-requirement and data-verdict, and the counts of each verdict; empty when it has
+// none.
+std::string requirements_section_html(const ReportJson& file, bool percent = false);
 // <section id="properties">: a row per property (data-property) with successes/trials, the
 // estimate, the interval and a chart of it (with a requirement's threshold).
 std::string properties_section_html(const ReportJson& summary);

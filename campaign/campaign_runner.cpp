@@ -35,12 +35,6 @@ std::string format_number(double value) {
   return text.str();
 }
 
-std::string format_fixed(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4f", value);
-  return text;
-}
-
 std::string format_percent(double fraction) { return format_number(100.0 * fraction) + "%"; }
 
 void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
@@ -268,41 +262,6 @@ std::vector<uint64_t> next_batch(const CampaignState& state, uint64_t& next, uin
   return batch;
 }
 
-// The requirements' verdicts as a table, then how many have each verdict and what they mean.
-std::string requirements_report(const std::vector<RequirementResult>& requirements,
-                                double confidence) {
-  std::ostringstream report;
-  size_t name_width = 11;
-  for (const RequirementResult& result : requirements)
-    name_width = std::max(name_width, result.name().size());
-  char line[512];
-  std::snprintf(line, sizeof line, "%-*s  %8s  %-16s  %s\n", static_cast<int>(name_width),
-                "requirement", "estimate", "interval", "verdict");
-  report << line;
-  std::map<RequirementVerdict, int> counts;
-  for (const RequirementResult& result : requirements) {
-    ++counts[result.verdict];
-    std::string verdict = to_string(result.verdict);
-    if (result.verdict == RequirementVerdict::undecided) {
-      verdict += result.trials == 0        ? " (no trial reported it)"
-                 : result.trials_to_decide ? " (about " + std::to_string(*result.trials_to_decide) +
-                                                 " more trials would decide it at this rate)"
-                                           : " (more trials at this rate cannot decide it)";
-    }
-    const std::string estimate = result.trials == 0 ? "-" : format_fixed(result.estimate);
-    std::snprintf(line, sizeof line, "%-*s  %8s  [%.4f, %.4f]  %s\n", static_cast<int>(name_width),
-                  result.name().c_str(), estimate.c_str(), result.interval.lower,
-                  result.interval.upper, verdict.c_str());
-    report << line;
-  }
-  report << "Requirements: " << counts[RequirementVerdict::met] << " met, "
-         << counts[RequirementVerdict::violated] << " violated, "
-         << counts[RequirementVerdict::undecided] << " undecided (met: the "
-         << format_percent(confidence) << " interval's lower bound is at least the threshold; "
-         << "violated: its upper bound is below it)\n";
-  return report.str();
-}
-
 nlohmann::json timing_to_json(const CampaignTiming& timing) {
   return {{"resumed_trials", timing.resumed_trials},
           {"trials_run", timing.trials_run},
@@ -497,7 +456,7 @@ std::string CampaignSummary::BriefReport() const {
            << " trials\n";
   }
   if (!requirements.empty()) {
-    report << requirements_report(requirements, confidence);
+    report << requirements_table(requirements, confidence);
   }
   if (!errors.empty()) {
     report << errors.size() << " trial" << (errors.size() == 1 ? "" : "s")

@@ -61,16 +61,19 @@ std::string fixed(double value, int digits) {
 }
 
 std::string interval_svg(double estimate, double lower, double upper,
-                         std::optional<double> threshold) {
-  constexpr double width = 200.0, left = 4.0, span = width - 2 * left;
-  auto x = [&](double p) { return fixed(left + span * std::clamp(p, 0.0, 1.0), 1); };
+                         std::optional<double> threshold, double axis_max) {
+  constexpr double width = 200.0, left = 4.0;
+  const double span = (width - 2 * left) / axis_max;
+  auto x = [&](double p) { return fixed(left + span * std::clamp(p, 0.0, axis_max), 1); };
   std::string svg =
       "<svg class=\"interval\" width=\"200\" height=\"16\" viewBox=\"0 0 200 16\" "
       "role=\"img\" aria-label=\"interval " +
       fixed(lower, 4) + " to " + fixed(upper, 4) + "\">";
-  svg += "<line x1=\"" + x(0) + "\" y1=\"8\" x2=\"" + x(1) + "\" y2=\"8\" class=\"axis\"/>";
+  svg += "<line x1=\"" + x(0) + "\" y1=\"8\" x2=\"" + x(axis_max) + "\" y2=\"8\" class=\"axis\"/>";
   svg += "<rect x=\"" + x(lower) + "\" y=\"4\" width=\"" +
-         fixed(span * std::max(0.0, std::clamp(upper, 0.0, 1.0) - std::clamp(lower, 0.0, 1.0)), 1) +
+         fixed(span * std::max(0.0,
+                               std::clamp(upper, 0.0, axis_max) - std::clamp(lower, 0.0, axis_max)),
+               1) +
          "\" height=\"8\" class=\"band\"/>";
   if (std::isfinite(estimate))
     svg += "<circle cx=\"" + x(estimate) + "\" cy=\"8\" r=\"3\" class=\"estimate\"/>";

@@ -19,10 +19,10 @@ std::string url_path(std::string_view path);
 // `value` with `digits` decimals ("0.9600").
 std::string fixed(double value, int digits);
 
-// A probability's interval on a [0, 1] axis: the interval as a bar, the estimate as a dot and,
-// when given, a requirement's threshold as a vertical line.
+// A probability's interval on a [0, 1] axis (or [0, axis_max]): the interval as a bar, the
+// estimate as a dot and, when given, a requirement's threshold as a vertical line.
 std::string interval_svg(double estimate, double lower, double upper,
-                         std::optional<double> threshold = std::nullopt);
+                         std::optional<double> threshold = std::nullopt, double axis_max = 1.0);
 
 // Bars of `counts` (a histogram), as tall as the largest; `title` is each bar's tooltip.
 std::string bars_svg(const std::vector<uint64_t>& counts, const std::vector<std::string>& titles);

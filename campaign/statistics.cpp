@@ -243,6 +243,25 @@ std::optional<uint64_t> clopper_pearson_trials_to_decide(double rate, double thr
   return smallest_sufficient(decided, 2, uint64_t{1} << 40);
 }
 
+std::optional<uint64_t> student_t_trials_to_decide(double mean, double deviation, double threshold,
+                                                   double confidence) {
+  check_confidence(confidence);
+  if (!(std::isfinite(mean) && std::isfinite(threshold) && deviation >= 0.0))
+    throw std::invalid_argument(
+        "a mean and a threshold must be finite and a deviation not "
+        "negative");
+  if (mean == threshold) return std::nullopt;  // the interval always holds the mean
+  const auto decided = [&](uint64_t trials) {
+    if (trials < 2) return false;  // no interval of one value
+    const auto n = static_cast<double>(trials);
+    const double t =
+        boost::math::quantile(boost::math::students_t(n - 1.0), 0.5 + 0.5 * confidence);
+    return t * deviation / std::sqrt(n) <= std::abs(mean - threshold);
+  };
+  // Both t and 1/√n fall as n grows, so once decided it stays decided.
+  return smallest_sufficient(decided, 2, uint64_t{1} << 40);
+}
+
 MeanInterval clip_to_support(MeanInterval interval, double low, double high) {
   interval.lower = std::clamp(interval.lower, low, high);
   interval.upper = std::clamp(interval.upper, low, high);

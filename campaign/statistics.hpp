@@ -94,4 +94,11 @@ uint64_t clopper_pearson_sample_size(double half_width, double confidence);
 std::optional<uint64_t> clopper_pearson_trials_to_decide(double rate, double threshold,
                                                          double confidence);
 
+// The same for a mean: the smallest n ≥ 2 whose Student-t interval, were the values' mean and
+// standard deviation to stay `mean` and `deviation`, lies on the mean's side of `threshold`
+// (t(1-α/2; n-1)·s/√n ≤ |mean - threshold|). None when mean = threshold or it would take
+// over 2⁴⁰.
+std::optional<uint64_t> student_t_trials_to_decide(double mean, double deviation, double threshold,
+                                                   double confidence);
+
 }  // namespace handover

@@ -156,22 +156,7 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
   if (root.has("requirements")) {
     // Property names are checked against what the suites and the task report when the
     // campaign is built (handover_campaign.cpp), with the file's line.
-    const ConfigMap requirements = root.map("requirements");
-    for (const std::string& property : requirements.keys()) {
-      const ConfigMap requirement = requirements.map(property);
-      // Exactly one bound; with neither, at_least's error (and its "did you mean") is the one.
-      if (requirement.has("at_most")) {
-        if (requirement.has("at_least"))
-          throw requirement.error("at_most", "give at_least or at_most, not both");
-        c.requirements.push_back(
-            {property, requirement.number("at_most", kProbability), Requirement::Bound::at_most});
-      } else {
-        c.requirements.push_back({property, requirement.number("at_least", kProbability)});
-      }
-      requirement.reject_unknown_keys();
-    }
-    if (c.requirements.empty())
-      throw root.error("requirements", "expected at least one requirement (or leave the key out)");
+    c.requirements = read_requirements(root, kProbability);
   }
   c.shrink = root.boolean_or("shrink", c.shrink);
   if (root.has("failure_traces")) {

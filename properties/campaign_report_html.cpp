@@ -33,13 +33,20 @@ std::string link(const std::string& base, const std::string& file) {
   return url_path(base == "." ? file : base + "/" + file);
 }
 
+// A Fig. 14 campaign's requirements (on the MAP error's means) are in fig14.json, a hand-over
+// campaign's in summary.json.
+bool fig14_requirements(const CampaignOutput& o) {
+  return o.fig14.present() && o.fig14.value.contains("requirements");
+}
+
 std::string header_html(const CampaignOutput& o) {
   const nlohmann::json& s = o.summary.value;
+  const nlohmann::json& judged = fig14_requirements(o) ? o.fig14.value : s;
   std::string line = std::to_string(s.value("trials", uint64_t{0})) + " trials";
   if (o.has_failure_list) line += ", " + std::to_string(o.failing_trials) + " failing";
-  if (s.contains("requirements") && s["requirements"].is_array()) {
+  if (judged.contains("requirements") && judged["requirements"].is_array()) {
     std::map<std::string, int> counts;
-    for (const nlohmann::json& r : s["requirements"])
+    for (const nlohmann::json& r : judged["requirements"])
       if (r.is_object() && r.contains("verdict") && r["verdict"].is_string())
         ++counts[r["verdict"]];
     line += "; requirements: " + std::to_string(counts["met"]) + " met, " +
@@ -51,7 +58,7 @@ std::string header_html(const CampaignOutput& o) {
     if (shown)
       nav += std::string(nav.empty() ? "" : " · ") + "<a href=\"#" + id + "\">" + label + "</a>";
   };
-  item(s.contains("requirements"), "requirements", "requirements");
+  item(judged.contains("requirements"), "requirements", "requirements");
   item(true, "properties", "properties");
   item(o.fig14.present(), "fig14", "Fig. 14");
   item(!o.map_errors.empty(), "map-error", "MAP error");
@@ -329,7 +336,8 @@ std::string coverage_html(const CampaignOutput& o) {
 
 std::string campaign_report_html(const CampaignOutput& o, const std::string& base) {
   std::string body = header_html(o);
-  body += requirements_section_html(o.summary);
+  body += fig14_requirements(o) ? requirements_section_html(o.fig14, true)
+                                : requirements_section_html(o.summary);
   body += properties_section_html(o.summary);
   body += sequential_and_errors_html(o.summary);
   if (o.fig14.present()) body += fig14_html(o);
@@ -356,8 +364,9 @@ WrittenReport write_campaign_report(const std::string& directory, const std::str
   file.stream() << html;
   file.commit();
   const nlohmann::json& summary = output.summary.value;
+  const nlohmann::json& judged = fig14_requirements(output) ? output.fig14.value : summary;
   return {path, html.size(), summary["properties"].size(),
-          summary.contains("requirements") ? summary["requirements"].size() : 0,
+          judged.contains("requirements") ? judged["requirements"].size() : 0,
           output.failing_trials};
 }
 

@@ -9,6 +9,7 @@
 
 #include "campaign/campaign_runner.hpp"
 #include "campaign/statistics.hpp"
+#include "core/csv.hpp"
 
 namespace handover {
 namespace {
@@ -23,7 +24,54 @@ const nlohmann::json& trial_result(const TrialRecord& record, std::optional<size
   return details["variants"][*variant];
 }
 
+constexpr const char* kMapError = "map_error_percent";
+
+// The scenario a requirement's key names: "" for map_error_percent (every cell).
+std::string required_scenario(const std::string& key) {
+  return key == kMapError ? "" : key.substr(0, key.rfind('.'));
+}
+
 }  // namespace
+
+std::vector<Requirement> read_fig14_requirements(const ConfigMap& root,
+                                                 const std::vector<std::string>& scenarios) {
+  std::vector<Requirement> requirements = read_requirements(root, {0.0, 100.0});
+  const ConfigMap keys = root.map("requirements");
+  for (const Requirement& requirement : requirements) {
+    const std::string& key = requirement.property;
+    const std::string suffix = std::string(".") + kMapError;
+    if (key != kMapError && (key.size() <= suffix.size() ||
+                             key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0))
+      throw keys.error(key, "unknown requirement '" + key + "'; expected " + kMapError +
+                                " (in every cell) or <scenario>." + kMapError +
+                                " (in each cell of one scenario)");
+    const std::string scenario = required_scenario(key);
+    if (!scenario.empty() &&
+        std::find(scenarios.begin(), scenarios.end(), scenario) == scenarios.end()) {
+      std::string list;
+      for (const std::string& name : scenarios) list += (list.empty() ? "" : ", ") + name;
+      throw keys.error(key, "unknown scenario '" + scenario + "'; the campaign runs " + list);
+    }
+  }
+  return requirements;
+}
+
+std::vector<RequirementResult> judge_fig14_requirements(
+    const std::vector<Requirement>& requirements, const Fig14Summary& summary, double confidence) {
+  std::vector<RequirementResult> results;
+  for (const Requirement& requirement : requirements) {
+    const std::string scenario = required_scenario(requirement.property);
+    for (const Fig14Cell& cell : summary.cells) {
+      if (!scenario.empty() && cell.scenario != scenario) continue;
+      Requirement in_cell = requirement;
+      in_cell.property = std::string(kMapError) + "[" + cell.scenario + ", " +
+                         format_number(cell.mass_kg) + " kg]";
+      results.push_back(
+          judge_mean_requirement(in_cell, cell.error_percent, confidence, 0.0, 100.0));
+    }
+  }
+  return results;
+}
 
 Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
                                 const Fig14Options& options, std::optional<size_t> variant) {

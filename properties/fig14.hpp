@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/requirement.hpp"
 #include "campaign/statistics.hpp"
 #include "campaign/trial_log.hpp"
 #include "pha/estimator.hpp"
@@ -53,6 +54,19 @@ struct Fig14Summary {
 Fig14Summary fig14_from_records(const std::vector<TrialRecord>& records,
                                 const Fig14Options& options,
                                 std::optional<size_t> variant = std::nullopt);
+
+// The requirements of a Fig. 14 campaign file's `requirements` mapping (in `root`) on the mean
+// MAP error in % of steps: `map_error_percent: {at_most: 5}` in every cell,
+// `<scenario>.map_error_percent: {at_most: 5}` in each cell of one scenario of `scenarios`;
+// thresholds in [0, 100]. Errors name the file, line and field.
+std::vector<Requirement> read_fig14_requirements(const ConfigMap& root,
+                                                 const std::vector<std::string>& scenarios);
+
+// Each requirement judged in each cell it covers, on the cell's interval as the table shows it
+// (judge_mean_requirement over its trials, cut to [0, 100] %): in the requirements' order, then
+// the cells', each named by its cell ("map_error_percent[stuck, 2.05 kg]").
+std::vector<RequirementResult> judge_fig14_requirements(
+    const std::vector<Requirement>& requirements, const Fig14Summary& summary, double confidence);
 
 // How a Fig. 14 mean's interval is named wherever one is printed: "95 % Student-t interval of
 // the mean, cut to [0, 100] %", with a warning when a cell has fewer than 10 trials.

@@ -33,6 +33,7 @@ Fig14Config Fig14Config::load(const std::string& path) {
   options.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9e15}));
   options.estimator = root.text_or("estimator", options.estimator);
   options.estimator_options.k = root.integer_or("k", options.estimator_options.k, {1, 100000});
+  if (root.has("requirements")) c.requirements = read_fig14_requirements(root, options.scenarios);
   root.text("kind");
   c.name = root.text("name");
   root.reject_unknown_keys();
@@ -42,7 +43,7 @@ Fig14Config Fig14Config::load(const std::string& path) {
 std::string Fig14Config::fingerprint() const {
   std::map<std::string, std::vector<std::string>> files = {{"task", {task}}, {"model", {model}}};
   if (!plant_config.empty()) files["plant_config"] = {plant_config};
-  return campaign_fingerprint({name, options.seed, text, files, {}});
+  return campaign_fingerprint({name, options.seed, text, files, {"requirements"}});
 }
 
 }  // namespace handover

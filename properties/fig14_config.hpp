@@ -12,7 +12,10 @@
 //   trials: 1000             # per cell
 //   estimator: kbest
 //   k: 20
+//   requirements:            # optional, on the mean MAP error (properties/fig14.hpp)
+//     map_error_percent: {at_most: 5.0}
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "plants/plant_factory.hpp"
@@ -29,10 +32,12 @@ struct Fig14Config {
   std::string model;
   PlantChoice built_plant;  // the plant, built from plant and plant_config when loading
   Fig14Options options;
-  std::string text;  // the file's bytes, for the fingerprint
+  std::vector<Requirement> requirements;  // in file order
+  std::string text;                       // the file's bytes, for the fingerprint
 
   static Fig14Config load(const std::string& path);
-  // The campaign runner's fingerprint: the name, the seed and the file's bytes.
+  // The campaign runner's fingerprint: the name, the seed and the file's bytes but for the
+  // requirements, which judge the trials without changing them.
   std::string fingerprint() const;
 };
 

@@ -135,17 +135,34 @@ void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses
   if (!summary) return;  // not rank 0, which reports
   std::cout << summary->BriefReport();
   const Fig14Summary fig14 = campaign.report(o.output, *summary).front();
+  const std::vector<RequirementResult> requirements =
+      judge_fig14_requirements(config.requirements, fig14, config.options.confidence);
   AtomicFile file(o.output + "/fig14.json");
   nlohmann::json json = fig14.to_json(config.options);
   json["plant"] = config.plant;
+  if (!requirements.empty()) {
+    json["requirements"] = nlohmann::json::array();
+    for (const RequirementResult& result : requirements)
+      json["requirements"].push_back(result.to_json());
+  }
   file.stream() << json.dump(2) << '\n';
   file.commit();
   std::cout << fig14.table() << "Wall time " << fig14.wall_time_s << " s for " << campaign.trials()
             << " trials; written to " << o.output << "/fig14.json.\n";
-  if (!o.junit.empty())
-    write_junit(o.junit, campaign_junit(config.name, *summary,
+  if (!requirements.empty())
+    std::cout << "MAP mode wrong (% of steps) per cell: "
+              << map_error_interval_wording(config.options.confidence, config.options.trials < 10)
+              << "\n"
+              << requirements_table(requirements, config.options.confidence);
+  if (!o.junit.empty()) {
+    // The requirements on the cells are this campaign's (the runner judged none).
+    CampaignSummary judged = *summary;
+    judged.requirements = requirements;
+    write_junit(o.junit, campaign_junit(config.name, judged,
                                         [](const std::string&) { return std::string(); }));
+  }
   write_report(o.output);
+  exit_on_requirements(requirements);
 }
 
 void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {

@@ -16,3 +16,7 @@ masses_kg: [0.550, 1.175, 2.050]
 trials: 20
 estimator: kbest
 k: 20
+# Every cell's MAP error at most 5 % of steps: met when the cell's Student-t interval of the mean
+# lies at or below it (the twelve cells reach 3.27 % at most, docs/bullet_plant.md).
+requirements:
+  map_error_percent: {at_most: 5.0}

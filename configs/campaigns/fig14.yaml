@@ -8,3 +8,8 @@ masses_kg: [0.550, 1.175, 2.050]
 trials: 1000
 estimator: kbest
 k: 20
+# Every cell's MAP error at most 15 % of steps: met when the cell's Student-t interval of the mean
+# lies at or below it. A guard against regressions, not the paper's figure: the hardest cell,
+# transfer at 0.55 kg, reaches 13.11 % (docs/fig14.md).
+requirements:
+  map_error_percent: {at_most: 15.0}

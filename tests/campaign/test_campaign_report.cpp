@@ -41,6 +41,14 @@ TEST(Html, IntervalChartKeepsItsMarksOnTheAxis) {
   EXPECT_NE(interval_svg(1.5, -1.0, 2.0).find("width=\"192.0\""), std::string::npos);
 }
 
+TEST(Html, IntervalChartOfAPercentageSpansItsAxis) {
+  // On [0, 10]: 192 px per 10, so 2.5 is at 4 + 48 = 52 and the threshold 5 at the middle.
+  const std::string svg = interval_svg(2.5, 1.25, 3.75, 5.0, 10.0);
+  EXPECT_NE(svg.find("cx=\"52.0\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("width=\"48.0\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("x1=\"100.0\" y1=\"1\""), std::string::npos) << svg;
+}
+
 TEST(CampaignReport, NamesTheFileAndLineOfMalformedJson) {
   const std::string path =
       write_file("handover_report_cut.json", "{\n  \"trials\": 4,\n  \"x\": [1,\n");
@@ -74,6 +82,23 @@ TEST(CampaignReport, EscapesPropertyNamesAndNamesMissingFields) {
     EXPECT_EQ(std::string(error.what()),
               "out/summary.json: field 'properties.a<b>.trials': missing");
   }
+}
+
+// A Fig. 14 requirement (fig14.json's, a mean in % of steps): two decimals and a % sign, the
+// interval on [0, twice the threshold].
+TEST(CampaignReport, RequirementsOnPercentagesAreShownAsPercentages) {
+  const ReportJson fig14{"out/fig14.json", nlohmann::json::parse(R"({"requirements": [
+      {"property": "map_error_percent[stuck, 2.05 kg]", "at_most": 5.0, "estimate": 2.5,
+       "interval": {"lower": 1.25, "upper": 3.75}, "verdict": "met", "trials_to_decide": 0}]})")};
+  const std::string html = requirements_section_html(fig14, true);
+  EXPECT_NE(html.find("data-requirement=\"map_error_percent[stuck, 2.05 kg]\" "
+                      "data-verdict=\"met\""),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("&le; 5 %</td><td class=\"num\">2.50 %</td><td class=\"num\">[1.25, 3.75]"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("cx=\"52.0\""), std::string::npos) << html;
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "campaign/requirement.hpp"
 
@@ -124,6 +126,79 @@ TEST(Requirement, OverallVerdictIsTheWorst) {
   EXPECT_EQ(overall_verdict({met}), RequirementVerdict::met);
   EXPECT_EQ(overall_verdict({met, undecided}), RequirementVerdict::undecided);
   EXPECT_EQ(overall_verdict({undecided, violated, met}), RequirementVerdict::violated);
+}
+
+// 1, 2, 3, 4, 5: mean 3, s = √2.5; t(0.975; 4) = 2.7764 gives the 95% interval 3 ± 1.9632.
+// Within 1 of the mean from n = 13 on (t(0.975; 12) √2.5 / √13 = 0.955; at 12, 1.005).
+TEST(Requirement, AMeanIsJudgedOnItsStudentTInterval) {
+  const std::vector<double> values = {1, 2, 3, 4, 5};
+  const Requirement::Bound at_most = Requirement::Bound::at_most;
+  const RequirementResult met = judge_mean_requirement({"e", 5.0, at_most}, values, 0.95, 0, 100);
+  EXPECT_EQ(met.verdict, RequirementVerdict::met);
+  EXPECT_TRUE(met.of_mean);
+  EXPECT_EQ(met.trials, 5u);
+  EXPECT_DOUBLE_EQ(met.estimate, 3.0);
+  EXPECT_NEAR(met.interval.lower, 1.0367568, 1e-6);
+  EXPECT_NEAR(met.interval.upper, 4.9632432, 1e-6);
+  EXPECT_EQ(met.trials_to_decide, 0u);
+  EXPECT_EQ(judge_mean_requirement({"e", 1.0, at_most}, values, 0.95, 0, 100).verdict,
+            RequirementVerdict::violated);
+  const RequirementResult open = judge_mean_requirement({"e", 4.0, at_most}, values, 0.95, 0, 100);
+  EXPECT_EQ(open.verdict, RequirementVerdict::undecided);
+  EXPECT_EQ(open.trials_to_decide, 8u);  // 13 - 5
+  EXPECT_EQ(open.explanation(0.95),
+            "undecided: the 95% interval [1.04, 4.96] holds 4; about 8 more trials would decide "
+            "it at this mean and spread");
+  EXPECT_EQ(judge_mean_requirement({"e", 2.0}, values, 0.95, 0, 100).verdict,
+            RequirementVerdict::undecided);  // at least 2: the interval reaches below it
+}
+
+TEST(Requirement, AMeanIntervalIsCutToTheSupport) {
+  // 0, 0, 3: mean 1 ± t(0.975; 2) = 4.30, cut to [0, 5.30]: at least 0 is met.
+  const std::vector<double> values = {0, 0, 3};
+  const RequirementResult cut = judge_mean_requirement({"e", 0.0}, values, 0.95, 0, 100);
+  EXPECT_EQ(cut.interval.lower, 0.0);
+  EXPECT_EQ(cut.verdict, RequirementVerdict::met);
+  EXPECT_THROW(judge_mean_requirement({"e", 101.0}, values, 0.95, 0, 100), std::invalid_argument);
+  // All equal: the interval is the point; decided either way.
+  const RequirementResult flat =
+      judge_mean_requirement({"e", 2.0, Requirement::Bound::at_most}, {1.5, 1.5}, 0.95, 0, 100);
+  EXPECT_EQ(flat.verdict, RequirementVerdict::met);
+}
+
+TEST(Requirement, ATableSaysWhatItsVerdictsMean) {
+  const std::vector<double> values = {1, 2, 3, 4, 5};
+  const std::string table =
+      requirements_table({judge_mean_requirement({"e[a, 1 kg]", 4.0, Requirement::Bound::at_most},
+                                                 values, 0.95, 0, 100)},
+                         0.95);
+  EXPECT_NE(table.find("e[a, 1 kg] <= 4      3.00  [1.04, 4.96]      undecided (about 8 more "
+                       "trials would decide it at this mean and spread)"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("(met: the 95% interval's upper bound is at most the threshold; violated: "
+                       "its lower bound is above it)"),
+            std::string::npos)
+      << table;
+}
+
+TEST(Requirement, ReadsRequirementsInFileOrderWithTheirLines) {
+  const ConfigMap root =
+      ConfigMap::load_text("requirements:\n  b: {at_most: 40}\n  a: {at_least: 0.5}\n", "c.yaml");
+  const std::vector<Requirement> found = read_requirements(root, {0.0, 100.0});
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0].property, "b");
+  EXPECT_EQ(found[0].bound, Requirement::Bound::at_most);
+  EXPECT_EQ(found[0].threshold, 40.0);
+  EXPECT_EQ(found[1].property, "a");
+  try {
+    read_requirements(root, kProbability);
+    FAIL() << "40 is no probability";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.yaml:2: field 'requirements.b.at_most'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

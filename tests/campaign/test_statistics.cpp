@@ -186,6 +186,17 @@ TEST(TrialsToDecide, NoneWhenTheRateIsTheThresholdOrTheGapTooSmall) {
   EXPECT_THROW(clopper_pearson_trials_to_decide(0.5, std::nan(""), 0.95), std::invalid_argument);
 }
 
+// Mean 3, s = √2.5 (the values 1..5): within 1 of the mean from n = 13 on, t(0.975; 12) √2.5 /
+// √13 = 0.955 (at 12: 1.005); within 0.5 from n = 41 (0.4991; at 40: 0.5057).
+TEST(TrialsToDecide, OfAMeanAreWhereItsStudentTIntervalLeavesTheThreshold) {
+  const double deviation = std::sqrt(2.5);
+  EXPECT_EQ(student_t_trials_to_decide(3.0, deviation, 4.0, 0.95), 13u);
+  EXPECT_EQ(student_t_trials_to_decide(3.0, deviation, 2.0, 0.95), 13u);
+  EXPECT_EQ(student_t_trials_to_decide(3.0, deviation, 3.5, 0.95), 41u);
+  EXPECT_EQ(student_t_trials_to_decide(3.0, 0.0, 3.5, 0.95), 2u);  // no spread: two values
+  EXPECT_FALSE(student_t_trials_to_decide(3.0, deviation, 3.0, 0.95).has_value());
+}
+
 TEST(TrialsToDecide, TheBoundsAtAFixedRateCloseInWithN) {
   // The bisection in clopper_pearson_trials_to_decide relies on this.
   double previous_lower = 0.0, previous_upper = 1.0;

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "core/csv.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 #include "properties/fig14_campaign.hpp"
 #include "support/temp_dir.hpp"
@@ -70,6 +71,72 @@ TEST_F(Fig14, CellResultsDoNotDependOnOtherCells) {
   const Fig14Summary together = run(options, "together");
   EXPECT_EQ(cell(alone, "transfer", 0.55).error_percent,
             cell(together, "transfer", 0.55).error_percent);
+}
+
+// A requirement on the MAP error is judged in each cell it covers, on the interval the table
+// shows for it: met at or above its upper bound, violated below its lower one.
+TEST_F(Fig14, RequirementsAreJudgedOnEachCellsInterval) {
+  Fig14Options options;
+  options.scenarios = {"transfer", "stuck"};
+  options.masses_kg = {0.55, 2.05};
+  options.trials = 6;
+  const Fig14Summary summary = run(options, "out");
+  const Fig14Cell& stuck_light = cell(summary, "stuck", 0.55);
+  // Between the mean and the upper bound (at the mean no number of trials would decide it).
+  const double between = 0.5 * (stuck_light.mean_error_percent + stuck_light.interval_high);
+  ASSERT_LT(stuck_light.mean_error_percent, between);
+  const Requirement::Bound at_most = Requirement::Bound::at_most;
+  const std::vector<RequirementResult> results = judge_fig14_requirements(
+      {{"map_error_percent", 100.0, at_most}, {"stuck.map_error_percent", between, at_most}},
+      summary, options.confidence);
+  ASSERT_EQ(results.size(), 6u);  // every cell, then stuck's two
+  EXPECT_EQ(results[0].name(), "map_error_percent[transfer, 0.55 kg] <= 100");
+  EXPECT_EQ(results[3].name(), "map_error_percent[stuck, 2.05 kg] <= 100");
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(results[i].verdict, RequirementVerdict::met) << results[i].name();
+    EXPECT_EQ(results[i].estimate, summary.cells[i].mean_error_percent);
+    EXPECT_EQ(results[i].interval.lower, summary.cells[i].interval_low);
+    EXPECT_EQ(results[i].interval.upper, summary.cells[i].interval_high);
+  }
+  EXPECT_EQ(results[4].name(), "map_error_percent[stuck, 0.55 kg] <= " + format_number(between));
+  EXPECT_EQ(results[4].verdict, RequirementVerdict::undecided);
+  EXPECT_GT(results[4].trials_to_decide.value_or(0), 0u);
+  const Fig14Cell& stuck_heavy = cell(summary, "stuck", 2.05);
+  EXPECT_EQ(results[5].verdict, stuck_heavy.interval_high <= between ? RequirementVerdict::met
+                                : stuck_heavy.interval_low > between
+                                    ? RequirementVerdict::violated
+                                    : RequirementVerdict::undecided);
+}
+
+// Bad requirements name the file, the line and the field.
+TEST(Fig14Requirements, AreRefusedAtTheirLine) {
+  const std::vector<std::string> scenarios = {"transfer", "stuck"};
+  auto refusal = [&](const std::string& entry) {
+    const ConfigMap root =
+        ConfigMap::load_text("name: f\nrequirements:\n  " + entry + "\n", "f14.yaml");
+    try {
+      read_fig14_requirements(root, scenarios);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal("map_error_percent: {at_most: 5}"), "accepted");
+  EXPECT_EQ(refusal("stuck.map_error_percent: {at_most: 5}"), "accepted");
+  EXPECT_EQ(refusal("map_error: {at_most: 5}"),
+            "f14.yaml:3: field 'requirements.map_error': unknown requirement 'map_error'; "
+            "expected map_error_percent (in every cell) or <scenario>.map_error_percent (in each "
+            "cell of one scenario)");
+  EXPECT_EQ(refusal("slipped.map_error_percent: {at_most: 5}"),
+            "f14.yaml:3: field 'requirements.slipped.map_error_percent': unknown scenario "
+            "'slipped'; the campaign runs transfer, stuck");
+  EXPECT_NE(refusal("map_error_percent: {at_most: 150}")
+                .find("f14.yaml:3: field 'requirements.map_error_percent.at_most': value 150 "
+                      "outside the allowed range [0, 100]"),
+            std::string::npos);
+  EXPECT_NE(refusal("map_error_percent: {at_most: 5, trials: 3}")
+                .find("f14.yaml:3: field 'requirements.map_error_percent.trials': unknown key"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -117,8 +117,10 @@ grep -qE "trial [0-9]+: .*Not a directory" broken.txt || fail "a throwing trial 
 grep -q '"errors"' broken/summary.json || fail "the summary lists no errors"
 
 # A Fig. 14 campaign runs under MPI like any campaign: the same summary and fig14.json.
+# Without the shipped requirements (the block that ends the file): 2 trials decide none.
 sed -e "s|\.\./|$configs/|g" -e 's/^trials: 1000/trials: 2/' \
-  -e 's/^masses_kg: .*/masses_kg: [0.55, 2.05]/' "$configs/campaigns/fig14.yaml" > fig14.yaml
+  -e 's/^masses_kg: .*/masses_kg: [0.55, 2.05]/' -e '/^requirements:/,$d' \
+  "$configs/campaigns/fig14.yaml" > fig14.yaml
 run fig14_single.txt "$cli" campaign fig14.yaml -o fig14_single --threads 2
 run fig14_mpi.txt mpi "$cli" campaign fig14.yaml -o fig14_mpi --threads 1
 grep -q "over 2 MPI processes" fig14_mpi.txt || fail "Fig. 14 not on 2 MPI processes"
