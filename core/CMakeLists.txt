@@ -1,6 +1,7 @@
 add_library(handover_core
   atomic_file.cpp
   config.cpp
+  config_schema.cpp
   content_hash.cpp
   config_overrides.cpp
   csv.cpp

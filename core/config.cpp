@@ -20,17 +20,6 @@ std::string key_text(const YAML::Node& key, const std::string& file, const std::
   return key.Scalar();
 }
 
-// Interval notation; kPositive's smallest double is shown as an open 0, not as 2.22507e-308.
-std::string describe(const Range& range) {
-  std::ostringstream text;
-  if (range.min == kPositive.min)
-    text << "(0";
-  else
-    text << "[" << range.min;
-  text << ", " << range.max << (std::isinf(range.max) ? ")" : "]");
-  return text.str();
-}
-
 // Near enough to be a typo: one edit in a short key, two in a long one; never for keys of one
 // or two letters, where any other key would be one edit away.
 bool near(const std::string& a, const std::string& b) {
@@ -39,6 +28,16 @@ bool near(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::string describe_range(const Range& range) {
+  std::ostringstream text;
+  if (range.min == kPositive.min)
+    text << "(0";
+  else
+    text << "[" << range.min;
+  text << ", " << range.max << (std::isinf(range.max) ? ")" : "]");
+  return text.str();
+}
 
 ConfigMap::ConfigMap(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
@@ -118,8 +117,9 @@ double ConfigMap::scalar_number(const YAML::Node& node, const std::string& name,
   if (!std::isfinite(value))
     throw InputError(*file_, line_of(node), name, "expected a finite number");
   if (value < range.min || value > range.max)
-    throw InputError(*file_, line_of(node), name,
-                     "value " + node.Scalar() + " outside the allowed range " + describe(range));
+    throw InputError(
+        *file_, line_of(node), name,
+        "value " + node.Scalar() + " outside the allowed range " + describe_range(range));
   return value;
 }
 
@@ -131,10 +131,16 @@ double ConfigMap::number_or(const std::string& key, double fallback, Range range
   return has(key) ? number(key, range) : fallback;
 }
 
-int ConfigMap::integer(const std::string& key, Range range) const {
-  double value = number(key, range);
-  if (value != std::floor(value) || std::abs(value) > 2e9)
+int64_t ConfigMap::whole_number(const std::string& key, Range range) const {
+  const double value = number(key, range);
+  if (value != std::floor(value) || std::abs(value) > 9007199254740992.0)
     throw error(key, "expected a whole number");
+  return static_cast<int64_t>(value);
+}
+
+int ConfigMap::integer(const std::string& key, Range range) const {
+  const int64_t value = whole_number(key, range);
+  if (std::abs(value) > 2000000000) throw error(key, "expected a whole number");
   return static_cast<int>(value);
 }
 
@@ -143,7 +149,10 @@ int ConfigMap::integer_or(const std::string& key, int fallback, Range range) con
 }
 
 bool ConfigMap::boolean_or(const std::string& key, bool fallback) const {
-  if (!has(key)) return fallback;
+  return has(key) ? boolean(key) : fallback;
+}
+
+bool ConfigMap::boolean(const std::string& key) const {
   YAML::Node node = required(key);
   try {
     return node.as<bool>();

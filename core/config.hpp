@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <set>
@@ -36,6 +37,9 @@ class ConfigMap {
   double number_or(const std::string& key, double fallback, Range range = {}) const;
   int integer(const std::string& key, Range range = {}) const;
   int integer_or(const std::string& key, int fallback, Range range = {}) const;
+  // A whole number beyond int's range (seeds, counts); exact up to 2^53.
+  int64_t whole_number(const std::string& key, Range range = {}) const;
+  bool boolean(const std::string& key) const;
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string text(const std::string& key) const;
   std::string text_or(const std::string& key, const std::string& fallback) const;
@@ -71,6 +75,9 @@ class ConfigMap {
   std::string path_;
   mutable std::set<std::string> used_;
 };
+
+// Interval notation for a range: "(0, inf)", "[1, 1000]"; kPositive shows as an open 0.
+std::string describe_range(const Range& range);
 
 // A YAML document's node tree; malformed YAML throws InputError at `name` and its line.
 YAML::Node parse_yaml(const std::string& text, const std::string& name);

@@ -2,16 +2,18 @@
 
 namespace handover {
 
-ImpedanceParameters read_impedance_parameters(const ConfigMap& map) {
-  ImpedanceParameters p;
-  p.wam1_mass_kg = map.number("wam1_mass_kg", kPositive);
-  p.wam2_mass_kg = map.number("wam2_mass_kg", kPositive);
-  p.wam1_stiffness_N_per_m = map.vector3("wam1_stiffness_N_per_m", kPositive);
-  p.wam2_stiffness_N_per_m = map.vector3("wam2_stiffness_N_per_m", kPositive);
-  p.wam1_damping_N_s_per_m = map.vector3("wam1_damping_N_s_per_m", kPositive);
-  p.wam2_damping_N_s_per_m = map.vector3("wam2_damping_N_s_per_m", kPositive);
-  p.gravity_m_per_s2 = map.number("gravity_m_per_s2", kPositive);
-  return p;
+const ConfigSchema<ImpedanceParameters>& impedance_parameters_schema() {
+  using P = ImpedanceParameters;
+  static const ConfigSchema<P> schema{
+      field("wam1_mass_kg", &P::wam1_mass_kg, kPositive),
+      field("wam2_mass_kg", &P::wam2_mass_kg, kPositive),
+      field("wam1_stiffness_N_per_m", &P::wam1_stiffness_N_per_m, kPositive),
+      field("wam2_stiffness_N_per_m", &P::wam2_stiffness_N_per_m, kPositive),
+      field("wam1_damping_N_s_per_m", &P::wam1_damping_N_s_per_m, kPositive),
+      field("wam2_damping_N_s_per_m", &P::wam2_damping_N_s_per_m, kPositive),
+      field("gravity_m_per_s2", &P::gravity_m_per_s2, kPositive),
+  };
+  return schema;
 }
 
 }  // namespace handover

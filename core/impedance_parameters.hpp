@@ -4,7 +4,7 @@
 // the PHA model (the estimator's belief), which may be given different values.
 #include <Eigen/Core>
 
-#include "core/config.hpp"
+#include "core/config_schema.hpp"
 
 namespace handover {
 
@@ -18,7 +18,7 @@ struct ImpedanceParameters {
   double gravity_m_per_s2 = 9.81;
 };
 
-// Reads the keys above from `map` (all required), validated positive.
-ImpedanceParameters read_impedance_parameters(const ConfigMap& map);
+// The keys above, all required and positive.
+const ConfigSchema<ImpedanceParameters>& impedance_parameters_schema();
 
 }  // namespace handover

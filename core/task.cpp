@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/config.hpp"
+#include "core/config_schema.hpp"
 
 namespace handover {
 namespace {
@@ -13,14 +13,26 @@ namespace {
 // to rounding.
 constexpr double kWindowTolerance_s = 1e-9;
 
+HandCommand read_command(const ConfigMap& map, const std::string& key, const std::string& text) {
+  auto command = parse_hand_command(text);
+  if (!command)
+    throw map.error(key, "unknown command '" + text + "'; expected one of " + hand_command_names());
+  return *command;
+}
+
+const ConfigSchema<Waypoint>& waypoint_schema() {
+  static const ConfigSchema<Waypoint> schema{
+      field("time_s", &Waypoint::time_s, kNonNegative),
+      field("position_m", &Waypoint::position_m),
+      field("q3_rad", &Waypoint::q3_rad, Presence::kOptional, {-2.8, 2.8}),
+  };
+  return schema;
+}
+
 Trajectory read_trajectory(const ConfigMap& arm) {
   std::vector<Waypoint> waypoints;
   for (const ConfigMap& item : arm.map_list("waypoints")) {
-    Waypoint w;
-    w.time_s = item.number("time_s", kNonNegative);
-    w.position_m = item.vector3("position_m");
-    w.q3_rad = item.number_or("q3_rad", 0.0, {-2.8, 2.8});
-    item.reject_unknown_keys();
+    const Waypoint w = waypoint_schema().read(item);
     if (!waypoints.empty() && w.time_s <= waypoints.back().time_s)
       throw item.error("time_s", "waypoint times must increase strictly");
     waypoints.push_back(w);
@@ -30,11 +42,43 @@ Trajectory read_trajectory(const ConfigMap& arm) {
   return Trajectory(std::move(waypoints));
 }
 
-HandCommand read_command(const ConfigMap& map, const std::string& key, const std::string& text) {
-  auto command = parse_hand_command(text);
-  if (!command)
-    throw map.error(key, "unknown command '" + text + "'; expected one of " + hand_command_names());
-  return *command;
+// Windows and the decision time must also lie within the task's duration (checked by the
+// reader, which knows it).
+const ConfigSchema<CommandWindow>& command_window_schema() {
+  using W = CommandWindow;
+  static const ConfigSchema<W> schema{
+      custom<W>(describe_field("command", "name", Presence::kRequired, hand_command_names()),
+                [](const ConfigMap& map, W& window) {
+                  window.command = read_command(map, "command", map.text("command"));
+                }),
+      field("start_s", &W::start_s, kNonNegative),
+      field("duration_s", &W::duration_s, kPositive),
+  };
+  return schema;
+}
+
+const ConfigSchema<ExecutiveOptions>& executive_schema() {
+  using E = ExecutiveOptions;
+  static const ConfigSchema<E> schema{
+      choice("policy", &E::policy,
+             {{"scripted", E::Policy::scripted}, {"estimate-driven", E::Policy::estimate_driven}},
+             Presence::kOptional),
+      field("decision_time_s", &E::decision_time_s, Presence::kOptional, kNonNegative),
+      field("decision_timeout_s", &E::decision_timeout_s, Presence::kOptional, kNonNegative),
+      field("probability_threshold", &E::probability_threshold, Presence::kOptional, {0.5, 1.0}),
+      field("release_duration_s", &E::release_duration_s, Presence::kOptional, kPositive),
+      field("move_duration_s", &E::move_duration_s, Presence::kOptional, kPositive),
+      field("wam1_retreat_m", &E::wam1_retreat_m, Presence::kOptional),
+      field("wam2_retreat_m", &E::wam2_retreat_m, Presence::kOptional),
+  };
+  return schema;
+}
+
+// A time in [0, duration_s] of the task.
+void check_within(const ConfigMap& map, const std::string& key, double time_s, double duration_s) {
+  if (time_s > duration_s)
+    throw map.error(key, "value " + describe_value(time_s) + " outside the allowed range " +
+                             describe_range({0.0, duration_s}));
 }
 
 GraspMode read_mode(const ConfigMap& map, const std::string& key, const std::string& text) {
@@ -76,26 +120,9 @@ void check_windows(const ConfigMap& where, const std::string& key,
                    " and " + std::string(to_string(windows[i].command)));
 }
 
-ExecutiveOptions read_executive(const ConfigMap& map, double duration_s) {
-  ExecutiveOptions e;
-  const std::string policy = map.text_or("policy", "scripted");
-  if (!parse_policy(policy))
-    throw map.error("policy",
-                    "unknown policy '" + policy + "'; expected scripted or estimate-driven");
-  e.policy = *parse_policy(policy);
-  e.decision_time_s = map.number_or("decision_time_s", e.decision_time_s, {0.0, duration_s});
-  e.decision_timeout_s = map.number_or("decision_timeout_s", e.decision_timeout_s, kNonNegative);
-  e.probability_threshold =
-      map.number_or("probability_threshold", e.probability_threshold, {0.5, 1.0});
-  e.release_duration_s = map.number_or("release_duration_s", e.release_duration_s, kPositive);
-  e.move_duration_s = map.number_or("move_duration_s", e.move_duration_s, kPositive);
-  if (map.has("wam1_retreat_m")) e.wam1_retreat_m = map.vector3("wam1_retreat_m");
-  if (map.has("wam2_retreat_m")) e.wam2_retreat_m = map.vector3("wam2_retreat_m");
-  map.reject_unknown_keys();
-  return e;
-}
-
 }  // namespace
+
+std::vector<FieldDescription> executive_fields() { return executive_schema().fields(); }
 
 std::string_view to_string(ExecutiveOptions::Policy policy) {
   return policy == ExecutiveOptions::Policy::scripted ? "scripted" : "estimate-driven";
@@ -154,16 +181,15 @@ class TaskConfigReader {
     plan.wam1 = read_trajectory(root.map("wam1"));
     plan.wam2 = read_trajectory(root.map("wam2"));
     for (const ConfigMap& item : root.map_list("commands")) {
-      CommandWindow window;
-      window.command = read_command(item, "command", item.text("command"));
-      window.start_s = item.number("start_s", {0.0, plan.duration_s});
-      window.duration_s = item.number("duration_s", kPositive);
-      item.reject_unknown_keys();
-      plan.commands.push_back(window);
+      plan.commands.push_back(command_window_schema().read(item));
+      check_within(item, "start_s", plan.commands.back().start_s, plan.duration_s);
     }
     check_windows(root, "commands", plan.commands);
-    if (root.has("executive"))
-      plan.executive = read_executive(root.map("executive"), plan.duration_s);
+    if (root.has("executive")) {
+      const ConfigMap executive = root.map("executive");
+      executive_schema().read_into(executive, plan.executive);
+      check_within(executive, "decision_time_s", plan.executive.decision_time_s, plan.duration_s);
+    }
     apply_outcomes(config.nominal_.scenario.outcomes, read_outcomes(root.map("outcomes")));
 
     ConfigMap scenarios = root.map("scenarios");

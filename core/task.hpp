@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_schema.hpp"
 #include "core/modes.hpp"
 #include "core/trajectory.hpp"
 
@@ -97,5 +98,8 @@ class TaskConfig {
   std::vector<std::string> order_;
   friend class TaskConfigReader;
 };
+
+// The keys of a task file's `executive:` block, for the configuration reference.
+std::vector<FieldDescription> executive_fields();
 
 }  // namespace handover

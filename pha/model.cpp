@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/config_schema.hpp"
 #include "core/impedance_parameters.hpp"
 #include "pha/discretisation.hpp"
 #include "pha/impedance_dynamics.hpp"
@@ -106,21 +107,94 @@ double mode_mass_kg(const ImpedanceParameters& p, double object_mass, int mode) 
   return p.wam2_mass_kg + (mode != 0 ? object_mass : 0.0) + (mode == 2 ? p.wam1_mass_kg : 0.0);
 }
 
+// The impedance dynamics block as written (docs/model.md); the model is built from it below.
+struct SigmaPair {
+  double position_sigma_m = 0.0;
+  double velocity_sigma_m_per_s = 0.0;
+};
+
+struct GraspOffsetBlock {
+  enum class Prior { wam1_grip, coincident };
+  Prior prior = Prior::wam1_grip;
+  std::optional<double> sigma_m;  // required for wam1_grip; 0 for coincident when absent
+};
+
+struct BiasForceStateBlock {
+  double sigma_N = 0.0;
+  double random_walk_N2_per_s = 0.0;
+};
+
+struct ImpedanceBlock {
+  std::string type;
+  ImpedanceParameters impedance;
+  std::optional<double> object_mass_kg;  // the --mass override may stand in for it
+  std::optional<double> process_acceleration_density_m2_per_s3;
+  std::optional<double> process_force_density_N2_s;
+  Eigen::Vector3d bias_force_N = Eigen::Vector3d::Zero();
+  SigmaPair observation_noise;
+  SigmaPair initial_state;
+  std::optional<GraspOffsetBlock> grasp_offset;
+  std::optional<BiasForceStateBlock> bias_force_state;
+};
+
+const ConfigSchema<ImpedanceBlock>& impedance_block_schema() {
+  static const ConfigSchema<SigmaPair> sigmas{
+      field("position_sigma_m", &SigmaPair::position_sigma_m, kPositive),
+      field("velocity_sigma_m_per_s", &SigmaPair::velocity_sigma_m_per_s, kPositive),
+  };
+  using G = GraspOffsetBlock;
+  static const ConfigSchema<G> grasp_offset{
+      {
+          choice("prior", &G::prior,
+                 {{"wam1_grip", G::Prior::wam1_grip}, {"coincident", G::Prior::coincident}}),
+          field("sigma_m", &G::sigma_m, Presence::kOptional, kNonNegative),
+      },
+      [](const ConfigMap& map, const G& offset) {
+        if (offset.prior == G::Prior::wam1_grip && !offset.sigma_m)
+          throw map.error("sigma_m", "missing required field");
+      }};
+  using S = BiasForceStateBlock;
+  static const ConfigSchema<S> bias_force_state{
+      field("sigma_N", &S::sigma_N, kPositive),
+      field("random_walk_N2_per_s", &S::random_walk_N2_per_s, Presence::kOptional, kNonNegative),
+  };
+  using B = ImpedanceBlock;
+  static const ConfigSchema<B> schema{
+      {
+          field("type", &B::type),
+          section("impedance", &B::impedance, impedance_parameters_schema()),
+          field("object_mass_kg", &B::object_mass_kg, Presence::kOptional, kNonNegative),
+          field("process_acceleration_density_m2_per_s3",
+                &B::process_acceleration_density_m2_per_s3, Presence::kOptional, kNonNegative),
+          field("process_force_density_N2_s", &B::process_force_density_N2_s, Presence::kOptional,
+                kNonNegative),
+          field("bias_force_N", &B::bias_force_N, Presence::kOptional),
+          section("observation_noise", &B::observation_noise, sigmas),
+          section("initial_state", &B::initial_state, sigmas),
+          section("grasp_offset", &B::grasp_offset, grasp_offset),
+          section("bias_force_state", &B::bias_force_state, bias_force_state),
+      },
+      [](const ConfigMap& map, const B& block) {
+        const bool by_force = block.process_force_density_N2_s.has_value();
+        if (by_force == block.process_acceleration_density_m2_per_s3.has_value())
+          throw map.error(by_force ? "process_force_density_N2_s" : "type",
+                          "give exactly one of process_acceleration_density_m2_per_s3 (the same "
+                          "in every mode) and process_force_density_N2_s (through each mode's "
+                          "mass)");
+      }};
+  return schema;
+}
+
 // The grasp as a mode-entry state (issue 17): in `both` WAM1's impedance force acts through the
 // grasp it already had, K_P1 (x_d1 − x₁) with x₁ = x − d, so both's acceleration gains K_P1 d / M.
 // The offset d = x − x₁ between WAM2's endpoint and WAM1's grip is set on entry to `both`:
 // `wam1_grip`: d⁺ = x − x_d1 + (m_obj g / K_P1) e_z + N(0, σ²), WAM1 carrying the object alone at
 // its sagged equilibrium (what the contact plant does); `coincident`: d⁺ = 0 exactly (the paper's
 // eq. 6, the hands coincide: today's model).
-void add_grasp_offset(PhaModel& model, const ConfigMap& map, const ImpedanceParameters& p,
+void add_grasp_offset(PhaModel& model, const GraspOffsetBlock& offset, const ImpedanceParameters& p,
                       double object_mass) {
-  const std::string prior = map.text("prior");
-  if (prior != "wam1_grip" && prior != "coincident")
-    throw map.error("prior",
-                    "unknown grasp offset prior '" + prior + "'; expected wam1_grip or coincident");
-  const double sigma = prior == "coincident" ? map.number_or("sigma_m", 0.0, kNonNegative)
-                                             : map.number("sigma_m", kNonNegative);
-  map.reject_unknown_keys();
+  const bool wam1_grip = offset.prior == GraspOffsetBlock::Prior::wam1_grip;
+  const double sigma = offset.sigma_m.value_or(0.0);
   const int n = model.state_size();  // the offset's first index
   add_states(model, {"grasp_dx", "grasp_dy", "grasp_dz"}, sigma * sigma);
   const int both = 2;
@@ -133,14 +207,13 @@ void add_grasp_offset(PhaModel& model, const ConfigMap& map, const ImpedancePara
                     Eigen::VectorXd::Zero(size), Eigen::MatrixXd::Zero(size, size)};
     for (int i = 0; i < 3; ++i) {
       reset.R(n + i, n + i) = 0.0;
-      if (prior == "wam1_grip") {
+      if (wam1_grip) {
         reset.R(n + i, i) = 1.0;   // x
         reset.G(n + i, i) = -1.0;  // − x_d1
       }
       reset.Q(n + i, n + i) = sigma * sigma;
     }
-    if (prior == "wam1_grip")
-      reset.r(n + 2) = object_mass * p.gravity_m_per_s2 / p.wam1_stiffness_N_per_m[2];
+    if (wam1_grip) reset.r(n + 2) = object_mass * p.gravity_m_per_s2 / p.wam1_stiffness_N_per_m[2];
     model.resets[from * 3 + both] = reset;
   }
 }
@@ -148,11 +221,9 @@ void add_grasp_offset(PhaModel& model, const ConfigMap& map, const ImpedancePara
 // A constant force b on WAM2's endpoint (the per-trial gravity-compensation error) as a state
 // instead of process noise: every mode's acceleration gains b / M, b ~ N(0, σ²) per axis, with an
 // optional random walk.
-void add_bias_force_state(PhaModel& model, const ConfigMap& map, const ImpedanceParameters& p,
-                          double object_mass) {
-  const double sigma = map.number("sigma_N", kPositive);
-  const double walk = map.number_or("random_walk_N2_per_s", 0.0, kNonNegative);
-  map.reject_unknown_keys();
+void add_bias_force_state(PhaModel& model, const BiasForceStateBlock& bias,
+                          const ImpedanceParameters& p, double object_mass) {
+  const double sigma = bias.sigma_N, walk = bias.random_walk_N2_per_s;
   const int n = model.state_size();
   add_states(model, {"bias_fx", "bias_fy", "bias_fz"}, sigma * sigma);
   for (int mode = 0; mode < 3; ++mode)
@@ -166,22 +237,14 @@ void add_bias_force_state(PhaModel& model, const ConfigMap& map, const Impedance
 // every mode, or a force disturbance density (N²·s, the unmodelled forces: friction, contact)
 // that each mode's mass turns into an acceleration, q_F / M². A force moves the coupled arms
 // and object of `both` less than WAM2's bare endpoint, so `both` expects quieter data.
-std::vector<double> process_acceleration_densities(const ConfigMap& dynamics,
-                                                   const ImpedanceParameters& p,
+std::vector<double> process_acceleration_densities(const ImpedanceBlock& block,
                                                    double object_mass) {
-  const bool by_force = dynamics.has("process_force_density_N2_s");
-  if (by_force == dynamics.has("process_acceleration_density_m2_per_s3"))
-    throw dynamics.error(by_force ? "process_force_density_N2_s" : "type",
-                         "give exactly one of process_acceleration_density_m2_per_s3 (the same "
-                         "in every mode) and process_force_density_N2_s (through each mode's "
-                         "mass)");
-  const double density = dynamics.number(
-      by_force ? "process_force_density_N2_s" : "process_acceleration_density_m2_per_s3",
-      kNonNegative);
-  std::vector<double> densities(3, density);
+  const bool by_force = block.process_force_density_N2_s.has_value();
+  std::vector<double> densities(3, by_force ? *block.process_force_density_N2_s
+                                            : *block.process_acceleration_density_m2_per_s3);
   if (by_force)
     for (int mode = 0; mode < 3; ++mode) {
-      const double mass = mode_mass_kg(p, object_mass, mode);
+      const double mass = mode_mass_kg(block.impedance, object_mass, mode);
       densities[mode] /= mass * mass;
     }
   return densities;
@@ -192,29 +255,22 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
                      std::optional<double> object_mass_kg) {
   if (model.modes != std::vector<std::string>{"empty", "WAM2", "both"})
     throw dynamics.error("type", "the impedance model's modes must be [empty, WAM2, both]");
-  const ConfigMap impedance_map = dynamics.map("impedance");
-  const ImpedanceParameters p = read_impedance_parameters(impedance_map);
-  impedance_map.reject_unknown_keys();
-  const double object_mass =
-      object_mass_kg ? *object_mass_kg : dynamics.number("object_mass_kg", kNonNegative);
-  if (object_mass_kg) dynamics.has("object_mass_kg");  // overridden, but still a known key
+  const ImpedanceBlock block = impedance_block_schema().read(dynamics);
+  if (!object_mass_kg && !block.object_mass_kg)
+    throw dynamics.error("object_mass_kg", "missing required field");
+  const ImpedanceParameters& p = block.impedance;
+  const double object_mass = object_mass_kg ? *object_mass_kg : *block.object_mass_kg;
   const std::vector<double> acceleration_density =
-      process_acceleration_densities(dynamics, p, object_mass);
-  const Eigen::Vector3d bias_force =
-      dynamics.has("bias_force_N") ? dynamics.vector3("bias_force_N") : Eigen::Vector3d::Zero();
-  const ConfigMap observation = dynamics.map("observation_noise");
-  const double position_sigma = observation.number("position_sigma_m", kPositive);
-  const double velocity_sigma = observation.number("velocity_sigma_m_per_s", kPositive);
-  observation.reject_unknown_keys();
-  const ConfigMap prior = dynamics.map("initial_state");
-  const double prior_position_sigma = prior.number("position_sigma_m", kPositive);
-  const double prior_velocity_sigma = prior.number("velocity_sigma_m_per_s", kPositive);
-  prior.reject_unknown_keys();
+      process_acceleration_densities(block, object_mass);
+  const double position_sigma = block.observation_noise.position_sigma_m;
+  const double velocity_sigma = block.observation_noise.velocity_sigma_m_per_s;
+  const double prior_position_sigma = block.initial_state.position_sigma_m;
+  const double prior_velocity_sigma = block.initial_state.velocity_sigma_m_per_s;
 
   model.state_names = {"x", "y", "z", "vx", "vy", "vz"};
   model.input_columns = {"xd1_x", "xd1_y", "xd1_z", "xd2_x", "xd2_y", "xd2_z"};
   model.observation_columns = {"pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z"};
-  model.dynamics = impedance_mode_dynamics(p, object_mass, bias_force);
+  model.dynamics = impedance_mode_dynamics(p, object_mass, block.bias_force_N);
   model.C = Eigen::MatrixXd::Identity(6, 6);
   for (const double density : acceleration_density) {
     model.process_noise_density.push_back(Eigen::MatrixXd::Zero(6, 6));
@@ -229,10 +285,8 @@ void build_impedance(PhaModel& model, const ConfigMap& dynamics,
       << Eigen::Vector3d::Constant(prior_position_sigma * prior_position_sigma),
       Eigen::Vector3d::Constant(prior_velocity_sigma * prior_velocity_sigma);
   model.resets.assign(9, std::nullopt);
-  if (dynamics.has("grasp_offset"))
-    add_grasp_offset(model, dynamics.map("grasp_offset"), p, object_mass);
-  if (dynamics.has("bias_force_state"))
-    add_bias_force_state(model, dynamics.map("bias_force_state"), p, object_mass);
+  if (block.grasp_offset) add_grasp_offset(model, *block.grasp_offset, p, object_mass);
+  if (block.bias_force_state) add_bias_force_state(model, *block.bias_force_state, p, object_mass);
 }
 
 void build_linear(PhaModel& model, const ConfigMap& dynamics) {
@@ -327,6 +381,10 @@ std::vector<ModeDynamics> impedance_mode_dynamics(const ImpedanceParameters& p, 
   return modes;
 }
 
+std::vector<FieldDescription> impedance_dynamics_fields() {
+  return impedance_block_schema().fields();
+}
+
 int PhaModel::mode_index(const std::string& name) const { return index_of(modes, name); }
 int PhaModel::command_index(const std::string& name) const { return index_of(commands, name); }
 
@@ -389,13 +447,13 @@ PhaModel PhaModel::read(const ConfigMap& root, std::optional<double> object_mass
   if (std::abs(sum - 1.0) > kRowSumTolerance)
     throw root.error("initial_mode_probabilities",
                      "probabilities must sum to 1, they sum to " + std::to_string(sum));
-  if (root.has("model_validity")) {
-    const ConfigMap validity = root.map("model_validity");
-    model.validity.window_steps = validity.integer_or("window_steps", 10, {1, 1e6});
-    model.validity.false_alarm_probability =
-        validity.number_or("false_alarm_probability", 1e-3, {1e-12, 0.5});
-    validity.reject_unknown_keys();
-  }
+  using V = ModelValidity;
+  static const ConfigSchema<V> validity{
+      field("window_steps", &V::window_steps, Presence::kOptional, {1, 1e6}),
+      field("false_alarm_probability", &V::false_alarm_probability, Presence::kOptional,
+            {1e-12, 0.5}),
+  };
+  if (root.has("model_validity")) validity.read_into(root.map("model_validity"), model.validity);
   root.reject_unknown_keys();
   try {
     require_supported_blocks(model);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/config_schema.hpp"
 
 namespace handover {
 
@@ -76,5 +77,8 @@ struct PhaModel {
   static PhaModel load(const std::string& path, std::optional<double> object_mass_kg = {});
   static PhaModel read(const ConfigMap& root, std::optional<double> object_mass_kg = {});
 };
+
+// The keys of an impedance model's `dynamics:` block, for the configuration reference.
+std::vector<FieldDescription> impedance_dynamics_fields();
 
 }  // namespace handover

@@ -1,5 +1,6 @@
 add_library(handover_plants
   cvode_integrator.cpp
+  encoder_noise.cpp
   plant.cpp
   plant_factory.cpp
   endpoint/endpoint_plant.cpp

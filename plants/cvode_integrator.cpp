@@ -36,23 +36,17 @@ void check(int flag, const char* what) {
 
 bool OdeSystem::jacobian(double, const double*, double*) const { return false; }
 
-IntegratorOptions read_integrator_options(const ConfigMap& map) {
-  IntegratorOptions options;
-  const std::string method = map.text_or("method", "bdf");
-  if (method == "bdf")
-    options.method = IntegratorOptions::Method::bdf;
-  else if (method == "adams")
-    options.method = IntegratorOptions::Method::adams;
-  else
-    throw map.error("method", "unknown method '" + method + "'; expected bdf or adams");
-  options.relative_tolerance =
-      map.number_or("relative_tolerance", options.relative_tolerance, {1e-14, 1e-2});
-  options.absolute_tolerance =
-      map.number_or("absolute_tolerance", options.absolute_tolerance, {1e-16, 1e-2});
-  options.max_step_s = map.number_or("max_step_s", options.max_step_s, kNonNegative);
-  options.max_steps = map.integer_or("max_steps", static_cast<int>(options.max_steps), {1, 1e9});
-  map.reject_unknown_keys();
-  return options;
+const ConfigSchema<IntegratorOptions>& integrator_options_schema() {
+  using O = IntegratorOptions;
+  static const ConfigSchema<O> schema{
+      choice("method", &O::method, {{"bdf", O::Method::bdf}, {"adams", O::Method::adams}},
+             Presence::kOptional),
+      field("relative_tolerance", &O::relative_tolerance, Presence::kOptional, {1e-14, 1e-2}),
+      field("absolute_tolerance", &O::absolute_tolerance, Presence::kOptional, {1e-16, 1e-2}),
+      field("max_step_s", &O::max_step_s, Presence::kOptional, kNonNegative),
+      field("max_steps", &O::max_steps, Presence::kOptional, {1, 1e9}),
+  };
+  return schema;
 }
 
 struct CvodeIntegrator::Handles {

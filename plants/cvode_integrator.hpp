@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "core/config.hpp"
+#include "core/config_schema.hpp"
 
 namespace handover {
 
@@ -17,7 +17,7 @@ struct IntegratorOptions {
   double max_step_s = 0.0;  // 0: CVODE chooses
   long max_steps = 100000;  // per advance
 };
-IntegratorOptions read_integrator_options(const ConfigMap& map);
+const ConfigSchema<IntegratorOptions>& integrator_options_schema();
 
 // The ODE ẏ = f(t, y); a dense Jacobian is optional (CVODE differences it otherwise).
 class OdeSystem {

@@ -67,6 +67,15 @@ PlantChoice PlantFactory::make(const std::vector<NumberOverride>& overrides) con
   return build<EndpointPlant, EndpointPlantConfig>(root);
 }
 
+std::vector<FieldDescription> plant_config_fields(const std::string& plant_name) {
+  if (plant_name == "endpoint") return endpoint_plant_config_schema().fields();
+  if (plant_name == "arm") return two_arm_plant_config_schema().fields();
+#ifdef HANDOVER_WITH_BULLET
+  if (plant_name == "bullet") return bullet_plant_config_schema().fields();
+#endif
+  throw std::invalid_argument("no config schema for plant '" + plant_name + "'");
+}
+
 std::string default_task_path(const std::string& plant_name) {
   // The arm plants need a task their arms reach: task.yaml's set points are the endpoint
   // model's, far outside the WAM4s' workspace as task_arm.yaml places them.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/config_overrides.hpp"
+#include "core/config_schema.hpp"
 #include "plants/plant.hpp"
 
 namespace handover {
@@ -42,6 +43,9 @@ std::string default_task_path(const std::string& plant_name);
 // grasp offset as a mode-entry state: its grasps keep WAM1's sag), pha_model.yaml (the paper's
 // eqs. 4-6, the hands coincide at the grasp) for every other plant.
 std::string default_model_path(const std::string& plant_name);
+
+// The keys of a plant's config file (endpoint, arm or bullet), for the configuration reference.
+std::vector<FieldDescription> plant_config_fields(const std::string& plant_name);
 
 // PlantFactory(name, config_path).make().
 PlantChoice make_plant(const std::string& name, const std::string& config_path);

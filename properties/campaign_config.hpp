@@ -31,6 +31,7 @@
 #include "campaign/campaign_runner.hpp"
 #include "campaign/distribution.hpp"
 #include "core/config_overrides.hpp"
+#include "core/config_schema.hpp"
 
 namespace handover {
 
@@ -71,6 +72,7 @@ struct CampaignConfig {
   // `text` as if read from `path` (relative file names resolve beside it).
   static CampaignConfig parse(const std::string& text, const std::string& path);
 };
+const ConfigSchema<CampaignConfig>& campaign_config_schema();
 
 // The change a plant parameter (plant.<field>: set, plant_scale.<field>: scale) makes to the
 // plant's config; none for the other parameters.

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <set>
 
-#include "core/config.hpp"
+#include "core/config_schema.hpp"
 #include "core/error.hpp"
 #include "properties/estimate_signals.hpp"
 #include "stl/robustness.hpp"
@@ -31,10 +31,38 @@ InputError formula_input_error(const std::string& file, int line, const std::str
                         "': " + message_of(error));
 }
 
-PropertyNeed parse_need(const ConfigMap& item, const std::string& text) {
-  if (text == "true_mode") return PropertyNeed::true_mode;
-  if (text == "estimates") return PropertyNeed::estimates;
-  throw item.error("needs", "unknown need '" + text + "'; expected true_mode, estimates");
+const ConfigSchema<Property>& property_schema() {
+  using P = Property;
+  static const ConfigSchema<P> schema{
+      field("name", &P::name),
+      field("description", &P::description, Presence::kOptional),
+      custom<P>(describe_field("formula", "STL formula", Presence::kRequired, "docs/properties.md"),
+                [](const ConfigMap& item, P& property) {
+                  property.line = item.line("formula");
+                  const std::string text = item.text("formula");
+                  try {
+                    property.formula = parse_formula(text);
+                  } catch (const FormulaError& error) {
+                    throw formula_input_error(item.file(), property.line, item.field("formula"),
+                                              text, error);
+                  }
+                }),
+      custom<P>(
+          describe_field("needs", "list of names", Presence::kOptional, "true_mode, estimates"),
+          [](const ConfigMap& item, P& property) {
+            if (!item.has("needs")) return;
+            for (const std::string& need : item.text_list("needs")) {
+              if (need == "true_mode")
+                property.needs.push_back(PropertyNeed::true_mode);
+              else if (need == "estimates")
+                property.needs.push_back(PropertyNeed::estimates);
+              else
+                throw item.error("needs",
+                                 "unknown need '" + need + "'; expected true_mode, estimates");
+            }
+          }),
+  };
+  return schema;
 }
 
 PropertySuite parse_suite(const ConfigMap& root) {
@@ -44,22 +72,9 @@ PropertySuite parse_suite(const ConfigMap& root) {
   suite.description = root.text_or("description", "");
   std::set<std::string> names;
   for (const ConfigMap& item : root.map_list("properties")) {
-    Property property;
-    property.name = item.text("name");
+    Property property = property_schema().read(item);
     if (!names.insert(property.name).second)
       throw item.error("name", "duplicate property name '" + property.name + "'");
-    property.description = item.text_or("description", "");
-    property.line = item.line("formula");
-    const std::string text = item.text("formula");
-    try {
-      property.formula = parse_formula(text);
-    } catch (const FormulaError& error) {
-      throw formula_input_error(suite.file, property.line, item.field("formula"), text, error);
-    }
-    if (item.has("needs"))
-      for (const std::string& need : item.text_list("needs"))
-        property.needs.push_back(parse_need(item, need));
-    item.reject_unknown_keys();
     suite.properties.push_back(std::move(property));
   }
   root.reject_unknown_keys();

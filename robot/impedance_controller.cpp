@@ -17,20 +17,25 @@ Eigen::Vector4d ImpedanceGains::damping() const {
           q3_damping_N_m_s_per_rad};
 }
 
-ImpedanceControllerConfig read_impedance_controller_config(const ConfigMap& config) {
+const ConfigSchema<ImpedanceControllerConfig>& impedance_controller_config_schema() {
   constexpr Range kGain{0.0, 1e5};
-  ImpedanceControllerConfig result;
-  result.gains.stiffness_N_per_m = config.vector3("stiffness_N_per_m", kGain);
-  result.gains.damping_N_s_per_m = config.vector3("damping_N_s_per_m", kGain);
-  result.gains.q3_stiffness_N_m_per_rad = config.number("q3_stiffness_N_m_per_rad", kGain);
-  result.gains.q3_damping_N_m_s_per_rad = config.number("q3_damping_N_m_s_per_rad", kGain);
-  result.model_mass_scale = config.number("model_mass_scale", Range{0.5, 1.5});
-  config.reject_unknown_keys();
-  return result;
+  using G = ImpedanceGains;
+  static const ConfigSchema<G> gains{
+      field("stiffness_N_per_m", &G::stiffness_N_per_m, kGain),
+      field("damping_N_s_per_m", &G::damping_N_s_per_m, kGain),
+      field("q3_stiffness_N_m_per_rad", &G::q3_stiffness_N_m_per_rad, kGain),
+      field("q3_damping_N_m_s_per_rad", &G::q3_damping_N_m_s_per_rad, kGain),
+  };
+  using C = ImpedanceControllerConfig;
+  static const ConfigSchema<C> schema{
+      flattened(&C::gains, gains),
+      field("model_mass_scale", &C::model_mass_scale, Range{0.5, 1.5}),
+  };
+  return schema;
 }
 
 ImpedanceControllerConfig load_impedance_controller_config(const std::string& path) {
-  return read_impedance_controller_config(ConfigMap::load_file(path));
+  return impedance_controller_config_schema().read(ConfigMap::load_file(path));
 }
 
 Eigen::Matrix4d compound_jacobian(const PositionJacobian& position_jacobian) {

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "core/config.hpp"
+#include "core/config_schema.hpp"
 #include "core/trajectory.hpp"
 #include "robot/arm_model.hpp"
 
@@ -38,7 +38,7 @@ struct ImpedanceControllerConfig {
   double model_mass_scale = 1.0;
 };
 
-ImpedanceControllerConfig read_impedance_controller_config(const ConfigMap& config);
+const ConfigSchema<ImpedanceControllerConfig>& impedance_controller_config_schema();
 ImpedanceControllerConfig load_impedance_controller_config(const std::string& path);
 
 // Jₐ: the position Jacobian stacked with the row that selects q3.

@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-#include "core/config.hpp"
+#include "core/config_schema.hpp"
 
 namespace handover {
 
@@ -55,9 +55,11 @@ struct Wam4Parameters {
 
 // An arm's base pose in the world: {position_m: [x, y, z], yaw_deg} (a turn about z up).
 Eigen::Isometry3d read_base_pose(const ConfigMap& config);
+// The `base` key's description, with its fields, for a schema that reads it.
+FieldDescription base_pose_description(Presence presence);
 
-// Reads and validates every field of an arm file; unknown keys are errors.
-Wam4Parameters read_wam4_parameters(const ConfigMap& config);
+// Every field of an arm file, validated; unknown keys are errors.
+const ConfigSchema<Wam4Parameters>& wam4_parameters_schema();
 Wam4Parameters load_wam4_parameters(const std::string& path);
 
 // The same arm with every mass and inertia (links and payload) multiplied by `scale`: the

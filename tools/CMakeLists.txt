@@ -4,6 +4,7 @@ add_executable(handover
   command_check.cpp
   command_campaign.cpp
   command_compare.cpp
+  command_config_reference.cpp
   command_diff.cpp
   command_estimate.cpp
   command_fig14.cpp

@@ -48,7 +48,8 @@ void add_calibrate_command(CLI::App& app) {
     const ConfigMap dynamics = root.map("dynamics");
     if (dynamics.text("type") != "impedance")
       throw dynamics.error("type", "calibration starts from an impedance model");
-    const ImpedanceParameters initial = read_impedance_parameters(dynamics.map("impedance"));
+    const ImpedanceParameters initial =
+        impedance_parameters_schema().read(dynamics.map("impedance"));
     options->calibration.object_mass_kg =
         options->mass_kg ? *options->mass_kg : dynamics.number("object_mass_kg", kNonNegative);
     const Trace trace = read_trace(options->trace);

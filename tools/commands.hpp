@@ -30,5 +30,6 @@ void add_compare_command(CLI::App& app);
 void add_diff_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_config_reference_command(CLI::App& app);
 
 }  // namespace handover::cli

@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
   handover::cli::add_diff_command(app);
   handover::cli::add_report_command(app);
   handover::cli::add_calibrate_command(app);
+  handover::cli::add_config_reference_command(app);
   const std::vector<std::string> arguments(argv + 1, argv + argc);
   // An unknown subcommand would read as "A subcommand is required": name it and suggest one.
   if (!arguments.empty() && !arguments.front().starts_with("-")) {

@@ -4,15 +4,55 @@
 
 namespace handover {
 
-std::string file_beside(const ConfigMap& config, const std::string& key) {
-  return path_beside(config.file(), config.text(key));
+const ConfigSchema<Wam4Parameters>& arm_entry_schema() {
+  using W = Wam4Parameters;
+  static const ConfigSchema<W> schema{
+      custom<W>(describe_field("file", "arm file", Presence::kRequired),
+                [](const ConfigMap& map, W& arm) {
+                  arm = load_wam4_parameters(path_beside(map.file(), map.text("file")));
+                }),
+      custom<W>(base_pose_description(Presence::kOptional),  // overrides the arm file's
+                [](const ConfigMap& map, W& arm) {
+                  if (map.has("base")) arm.base_in_world = read_base_pose(map.map("base"));
+                }),
+  };
+  return schema;
 }
 
-Wam4Parameters read_arm_entry(const ConfigMap& arm) {
-  Wam4Parameters parameters = load_wam4_parameters(file_beside(arm, "file"));
-  if (arm.has("base")) parameters.base_in_world = read_base_pose(arm.map("base"));
-  arm.reject_unknown_keys();
-  return parameters;
+const ConfigSchema<TwoArmPlantConfig>& two_arm_plant_config_schema() {
+  using G = GraspCompliance;
+  static const ConfigSchema<G> grasp{
+      field("stiffness_N_per_m", &G::stiffness_N_per_m, kPositive),
+      field("damping_N_s_per_m", &G::damping_N_s_per_m, kPositive),
+      field("closing_time_s", &G::closing_time_s, kPositive),
+  };
+  using E = ArmPlantEffects;
+  static const ConfigSchema<E> effects{
+      field("coulomb_smoothing_rad_per_s", &E::coulomb_smoothing_rad_per_s, kPositive),
+      field("encoder_offset_sigma_rad", &E::encoder_offset_sigma_rad, kNonNegative),
+  };
+  using C = TwoArmPlantConfig;
+  static const ConfigSchema<C> arms{
+      section("wam1", &C::wam1, arm_entry_schema()),
+      section("wam2", &C::wam2, arm_entry_schema()),
+  };
+  static const ConfigSchema<C> schema{
+      {
+          group("arms", arms),
+          file_field("controller_file", &C::controller, load_impedance_controller_config),
+          field("control_period_s", &C::control_period_s, {1e-5, 0.1}),
+          section("grasp", &C::grasp, grasp),
+          section("effects", &C::effects, effects),
+          section("encoder_noise", &C::noise, encoder_noise_schema()),
+          section("integrator", &C::integrator, integrator_options_schema()),
+          field("reset_at_control_ticks", &C::reset_at_control_ticks, Presence::kOptional),
+          field("sample_period_s", &C::sample_period_s, {1e-4, 10.0}),
+      },
+      [](const ConfigMap& map, const C& config) {
+        if (config.sample_period_s < config.control_period_s)
+          throw map.error("sample_period_s", "must not be shorter than control_period_s");
+      }};
+  return schema;
 }
 
 TwoArmPlantConfig TwoArmPlantConfig::load(const std::string& path) {
@@ -20,35 +60,7 @@ TwoArmPlantConfig TwoArmPlantConfig::load(const std::string& path) {
 }
 
 TwoArmPlantConfig TwoArmPlantConfig::read(const ConfigMap& root) {
-  TwoArmPlantConfig config;
-  const ConfigMap arms = root.map("arms");
-  config.wam1 = read_arm_entry(arms.map("wam1"));
-  config.wam2 = read_arm_entry(arms.map("wam2"));
-  arms.reject_unknown_keys();
-  config.controller = load_impedance_controller_config(file_beside(root, "controller_file"));
-  config.control_period_s = root.number("control_period_s", {1e-5, 0.1});
-  const ConfigMap grasp = root.map("grasp");
-  config.grasp.stiffness_N_per_m = grasp.number("stiffness_N_per_m", kPositive);
-  config.grasp.damping_N_s_per_m = grasp.number("damping_N_s_per_m", kPositive);
-  config.grasp.closing_time_s = grasp.number("closing_time_s", kPositive);
-  grasp.reject_unknown_keys();
-  const ConfigMap effects = root.map("effects");
-  config.effects.coulomb_smoothing_rad_per_s =
-      effects.number("coulomb_smoothing_rad_per_s", kPositive);
-  config.effects.encoder_offset_sigma_rad =
-      effects.number("encoder_offset_sigma_rad", kNonNegative);
-  effects.reject_unknown_keys();
-  const ConfigMap noise = root.map("encoder_noise");
-  config.noise.position_sigma_m = noise.number("position_sigma_m", kNonNegative);
-  config.noise.velocity_sigma_m_per_s = noise.number("velocity_sigma_m_per_s", kNonNegative);
-  noise.reject_unknown_keys();
-  config.integrator = read_integrator_options(root.map("integrator"));
-  config.reset_at_control_ticks = root.boolean_or("reset_at_control_ticks", false);
-  config.sample_period_s = root.number("sample_period_s", {1e-4, 10.0});
-  if (config.sample_period_s < config.control_period_s)
-    throw root.error("sample_period_s", "must not be shorter than control_period_s");
-  root.reject_unknown_keys();
-  return config;
+  return two_arm_plant_config_schema().read(root);
 }
 
 }  // namespace handover

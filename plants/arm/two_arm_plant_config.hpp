@@ -12,12 +12,9 @@
 
 namespace handover {
 
-// The file a text value at `key` names: as given when absolute, else relative to the config's.
-std::string file_beside(const ConfigMap& config, const std::string& key);
-
 // An arm entry {file: arm.yaml, base: {position_m, yaw_deg}}: the arm file (relative to the
 // config) with an optional base pose that overrides the file's.
-Wam4Parameters read_arm_entry(const ConfigMap& arm);
+const ConfigSchema<Wam4Parameters>& arm_entry_schema();
 
 // A closed hand holds the object's point mass at its tool point by a spring-damper (rest
 // length zero): stiff enough that the object sits in the palm, soft enough that CVODE's steps
@@ -54,5 +51,6 @@ struct TwoArmPlantConfig {
   static TwoArmPlantConfig load(const std::string& path);
   static TwoArmPlantConfig read(const ConfigMap& root);
 };
+const ConfigSchema<TwoArmPlantConfig>& two_arm_plant_config_schema();
 
 }  // namespace handover

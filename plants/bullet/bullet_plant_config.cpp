@@ -1,91 +1,82 @@
 #include "plants/bullet/bullet_plant_config.hpp"
 
-#include <filesystem>
+#include <cmath>
 
 namespace handover {
-namespace {
 
-// [low, high] with low <= high, in `range`.
-std::pair<double, double> interval(const ConfigMap& map, const std::string& key, Range range) {
-  const std::vector<double> values = map.numbers(key, 2, range);
-  if (values[0] > values[1]) throw map.error(key, "must be [low, high] with low <= high");
-  return {values[0], values[1]};
+const ConfigSchema<BulletPlantConfig>& bullet_plant_config_schema() {
+  using P = PhysicsSettings;
+  static const ConfigSchema<P> physics{
+      field("time_step_s", &P::time_step_s, {1e-4, 0.002}),
+      field("solver_iterations", &P::solver_iterations, {1, 1000}),
+      field("solver_residual_threshold", &P::solver_residual_threshold, kNonNegative),
+  };
+  using S = HandSettings;
+  static const ConfigSchema<S> pads{
+      field("grasp_center_in_tool_m", &S::grasp_center_in_tool_m),
+      field("pad_half_extents_m", &S::pad_half_extents_m, kPositive),
+      field("pad_mass_kg", &S::pad_mass_kg, kPositive),
+      field("open_gap_m", &S::open_gap_m, kPositive),
+      field("torsional_friction_radius_m", &S::torsional_friction_radius_m, kNonNegative),
+      field("centring_stiffness_N_per_m", &S::centring_stiffness_N_per_m, kNonNegative),
+      field("centring_damping_N_s_per_m", &S::centring_damping_N_s_per_m, kNonNegative),
+  };
+  using H = BulletHandConfig;
+  static const ConfigSchema<H> hands{
+      flattened(&H::pads, pads),
+      field("closing_time_s", &H::closing_time_s, kPositive),
+  };
+  using M = ContactModeConfig;
+  static const ConfigSchema<M> contact_mode{
+      field("normal_force_threshold_N", &M::normal_force_threshold_N, kPositive),
+      field("debounce_s", &M::debounce_s, kNonNegative),
+  };
+  using R = BulletRandomisation;
+  static const ConfigSchema<R> randomisation{
+      field("encoder_offset_sigma_rad", &R::encoder_offset_sigma_rad, kNonNegative),
+      interval("friction", &R::friction_low, &R::friction_high, kNonNegative),
+      interval("grip_force_N", &R::grip_force_low_N, &R::grip_force_high_N, kPositive),
+      interval("mass_scale", &R::mass_scale_low, &R::mass_scale_high, kPositive),
+  };
+  using F = BulletFailureCause;
+  static const ConfigSchema<F> cause{
+      field("wam2_encoder_offset_rad", &F::wam2_encoder_offset_rad, Presence::kOptional),
+      field("wam1_stuck_closed", &F::wam1_stuck_closed, Presence::kOptional),
+      field("wam2_grip_force_N", &F::wam2_grip_force_N, Presence::kOptional, kNonNegative),
+  };
+  using C = BulletPlantConfig;
+  static const ConfigSchema<C> object{
+      field("half_extents_m", &C::object, &ObjectSettings::half_extents_m, kPositive),
+      field("support_friction", &C::support_friction, kNonNegative),
+  };
+  static const ConfigSchema<C> schema{
+      {
+          file_field("arm_plant_file", &C::arms, TwoArmPlantConfig::load),
+          section("physics", &C::physics, physics),
+          section("hands", &C::hand, hands),
+          group("object", object),
+          section("contact_mode", &C::contact_mode, contact_mode),
+          section("randomisation", &C::randomisation, randomisation),
+          named_entries("scenarios", &C::scenarios, cause, Presence::kOptional),
+      },
+      [](const ConfigMap& root, const C& config) {
+        const double ticks = config.arms.control_period_s / config.physics.time_step_s;
+        if (std::abs(ticks - std::round(ticks)) > 1e-9)
+          throw root.error("physics", "time_step_s must divide the arm plant's control_period_s");
+        if (2.0 * config.object.half_extents_m.y() >= config.hand.pads.open_gap_m)
+          throw root.map("hands").error("open_gap_m",
+                                        "must be wider than the object (2 × half_extents_m[1])");
+      }};
+  return schema;
 }
-
-BulletFailureCause read_cause(const ConfigMap& map) {
-  BulletFailureCause cause;
-  if (map.has("wam2_encoder_offset_rad")) {
-    const std::vector<double> offset = map.numbers("wam2_encoder_offset_rad", kArmJointCount);
-    for (int j = 0; j < kArmJointCount; ++j) cause.wam2_encoder_offset_rad(j) = offset[j];
-  }
-  cause.wam1_stuck_closed = map.boolean_or("wam1_stuck_closed", false);
-  cause.wam2_grip_force_N = map.number_or("wam2_grip_force_N", 0.0, kNonNegative);
-  map.reject_unknown_keys();
-  return cause;
-}
-
-}  // namespace
 
 BulletPlantConfig BulletPlantConfig::load(const std::string& path) {
   return read(ConfigMap::load_file(path));
 }
 
 BulletPlantConfig BulletPlantConfig::read(const ConfigMap& root) {
-  BulletPlantConfig config;
-  std::filesystem::path arm_file = root.text("arm_plant_file");
-  if (arm_file.is_relative())
-    arm_file = std::filesystem::path(root.file()).parent_path() / arm_file;
-  config.arms = TwoArmPlantConfig::load(arm_file.string());
-
-  const ConfigMap physics = root.map("physics");
-  config.physics.time_step_s = physics.number("time_step_s", {1e-4, 0.002});
-  config.physics.solver_iterations = physics.integer("solver_iterations", {1, 1000});
-  config.physics.solver_residual_threshold =
-      physics.number("solver_residual_threshold", kNonNegative);
-  physics.reject_unknown_keys();
+  BulletPlantConfig config = bullet_plant_config_schema().read(root);
   config.physics.gravity_m_per_s2 = config.arms.wam1.gravity_m_per_s2;
-  const double ticks = config.arms.control_period_s / config.physics.time_step_s;
-  if (std::abs(ticks - std::round(ticks)) > 1e-9)
-    throw root.error("physics", "time_step_s must divide the arm plant's control_period_s");
-
-  const ConfigMap hand = root.map("hands");
-  HandSettings& pads = config.hand.pads;
-  pads.grasp_center_in_tool_m = hand.vector3("grasp_center_in_tool_m");
-  pads.pad_half_extents_m = hand.vector3("pad_half_extents_m", kPositive);
-  pads.pad_mass_kg = hand.number("pad_mass_kg", kPositive);
-  pads.open_gap_m = hand.number("open_gap_m", kPositive);
-  pads.torsional_friction_radius_m = hand.number("torsional_friction_radius_m", kNonNegative);
-  config.hand.closing_time_s = hand.number("closing_time_s", kPositive);
-  pads.centring_stiffness_N_per_m = hand.number("centring_stiffness_N_per_m", kNonNegative);
-  pads.centring_damping_N_s_per_m = hand.number("centring_damping_N_s_per_m", kNonNegative);
-  hand.reject_unknown_keys();
-
-  const ConfigMap object = root.map("object");
-  config.object.half_extents_m = object.vector3("half_extents_m", kPositive);
-  config.support_friction = object.number("support_friction", kNonNegative);
-  object.reject_unknown_keys();
-  if (2.0 * config.object.half_extents_m.y() >= pads.open_gap_m)
-    throw hand.error("open_gap_m", "must be wider than the object (2 × half_extents_m[1])");
-
-  const ConfigMap mode = root.map("contact_mode");
-  config.contact_mode.normal_force_threshold_N = mode.number("normal_force_threshold_N", kPositive);
-  config.contact_mode.debounce_s = mode.number("debounce_s", kNonNegative);
-  mode.reject_unknown_keys();
-
-  const ConfigMap random = root.map("randomisation");
-  BulletRandomisation& r = config.randomisation;
-  r.encoder_offset_sigma_rad = random.number("encoder_offset_sigma_rad", kNonNegative);
-  std::tie(r.friction_low, r.friction_high) = interval(random, "friction", kNonNegative);
-  std::tie(r.grip_force_low_N, r.grip_force_high_N) = interval(random, "grip_force_N", kPositive);
-  std::tie(r.mass_scale_low, r.mass_scale_high) = interval(random, "mass_scale", kPositive);
-  random.reject_unknown_keys();
-
-  if (root.has("scenarios")) {
-    const ConfigMap scenarios = root.map("scenarios");
-    for (const std::string& name : scenarios.keys())
-      config.scenarios[name] = read_cause(scenarios.map(name));
-  }
-  root.reject_unknown_keys();
   return config;
 }
 

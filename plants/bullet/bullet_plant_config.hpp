@@ -52,5 +52,6 @@ struct BulletPlantConfig {
   static BulletPlantConfig load(const std::string& path);
   static BulletPlantConfig read(const ConfigMap& root);
 };
+const ConfigSchema<BulletPlantConfig>& bullet_plant_config_schema();
 
 }  // namespace handover

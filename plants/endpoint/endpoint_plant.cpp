@@ -106,28 +106,29 @@ EndpointPlantConfig EndpointPlantConfig::load(const std::string& path) {
   return read(ConfigMap::load_file(path));
 }
 
+const ConfigSchema<EndpointPlantConfig>& endpoint_plant_config_schema() {
+  using E = UnmodelledEffects;
+  static const ConfigSchema<E> effects{
+      field("gravity_compensation_bias_sigma_N", &E::gravity_compensation_bias_sigma_N,
+            kNonNegative),
+      field("coulomb_friction_N", &E::coulomb_friction_N, kNonNegative),
+      field("coulomb_smoothing_velocity_m_per_s", &E::coulomb_smoothing_velocity_m_per_s,
+            kPositive),
+      field("encoder_offset_sigma_m", &E::encoder_offset_sigma_m, kNonNegative),
+  };
+  using C = EndpointPlantConfig;
+  static const ConfigSchema<C> schema{
+      section("impedance", &C::impedance, impedance_parameters_schema()),
+      section("unmodelled_effects", &C::effects, effects),
+      section("encoder_noise", &C::noise, encoder_noise_schema()),
+      section("integrator", &C::integrator, integrator_options_schema()),
+      field("sample_period_s", &C::sample_period_s, {1e-4, 10.0}),
+  };
+  return schema;
+}
+
 EndpointPlantConfig EndpointPlantConfig::read(const ConfigMap& root) {
-  EndpointPlantConfig config;
-  const ConfigMap impedance = root.map("impedance");
-  config.impedance = read_impedance_parameters(impedance);
-  impedance.reject_unknown_keys();
-  const ConfigMap effects = root.map("unmodelled_effects");
-  UnmodelledEffects& e = config.effects;
-  e.gravity_compensation_bias_sigma_N =
-      effects.number("gravity_compensation_bias_sigma_N", kNonNegative);
-  e.coulomb_friction_N = effects.number("coulomb_friction_N", kNonNegative);
-  e.coulomb_smoothing_velocity_m_per_s =
-      effects.number("coulomb_smoothing_velocity_m_per_s", kPositive);
-  e.encoder_offset_sigma_m = effects.number("encoder_offset_sigma_m", kNonNegative);
-  effects.reject_unknown_keys();
-  const ConfigMap noise = root.map("encoder_noise");
-  config.noise.position_sigma_m = noise.number("position_sigma_m", kNonNegative);
-  config.noise.velocity_sigma_m_per_s = noise.number("velocity_sigma_m_per_s", kNonNegative);
-  noise.reject_unknown_keys();
-  config.integrator = read_integrator_options(root.map("integrator"));
-  config.sample_period_s = root.number("sample_period_s", {1e-4, 10.0});
-  root.reject_unknown_keys();
-  return config;
+  return endpoint_plant_config_schema().read(root);
 }
 
 EndpointPlant::EndpointPlant(EndpointPlantConfig config) : config_(std::move(config)) {}

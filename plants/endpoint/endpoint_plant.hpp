@@ -27,6 +27,7 @@ struct EndpointPlantConfig {
   static EndpointPlantConfig load(const std::string& path);
   static EndpointPlantConfig read(const ConfigMap& root);
 };
+const ConfigSchema<EndpointPlantConfig>& endpoint_plant_config_schema();
 
 class EndpointPlant final : public Plant {
  public:

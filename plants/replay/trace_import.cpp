@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/config_schema.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/trace_resampling.hpp"
@@ -13,13 +14,33 @@ namespace {
 
 constexpr std::array<const char*, 3> kAxes = {"x", "y", "z"};
 
-SourceColumn read_source_column(const ConfigMap& map, const std::string& key) {
-  const ConfigMap spec = map.map(key);
-  SourceColumn column{spec.text("column"), spec.number_or("scale", 1.0),
-                      spec.number_or("offset", 0.0), spec.line("column"), spec.field("column")};
-  if (column.scale == 0.0) throw spec.error("scale", "scale must not be 0");
-  spec.reject_unknown_keys();
+// {column, scale, offset}: value = scale · source + offset; the time's scale must be positive.
+const ConfigSchema<SourceColumn>& source_column_schema(bool time) {
+  using S = SourceColumn;
+  auto make = [](Range scale) {
+    return ConfigSchema<S>{{
+                               field("column", &S::reference),
+                               field("scale", &S::scale, Presence::kOptional, scale),
+                               field("offset", &S::offset, Presence::kOptional),
+                           },
+                           [](const ConfigMap& map, const S& column) {
+                             if (column.scale == 0.0)
+                               throw map.error("scale", "scale must not be 0");
+                           }};
+  };
+  static const ConfigSchema<S> values = make({}), times = make(kPositive);
+  return time ? times : values;
+}
+
+SourceColumn read_source_column(const ConfigMap& spec, bool time = false) {
+  SourceColumn column = source_column_schema(time).read(spec);
+  column.line = spec.line("column");
+  column.field = spec.field("column");
   return column;
+}
+
+SourceColumn read_source_column(const ConfigMap& map, const std::string& key) {
+  return read_source_column(map.map(key));
 }
 
 std::array<SourceColumn, 4> read_joint_columns(const ConfigMap& map, const std::string& key,
@@ -161,14 +182,12 @@ ImportMapping ImportMapping::load(const std::string& path) {
 ImportMapping ImportMapping::read(const ConfigMap& root) {
   ImportMapping mapping;
   mapping.file = root.file();
-  const ConfigMap source = root.map("source");
-  mapping.header = source.boolean_or("header", false);
-  source.reject_unknown_keys();
+  using M = ImportMapping;
+  static const ConfigSchema<M> source{field("header", &M::header, Presence::kOptional)};
+  source.read_into(root.map("source"), mapping);
   const ConfigMap time = root.map("time");
-  mapping.time = {time.text("column"), time.number_or("scale", 1.0, kPositive),
-                  time.number_or("offset", 0.0), time.line("column"), time.field("column")};
   mapping.start_at_zero = time.boolean_or("start_at_zero", true);
-  time.reject_unknown_keys();
+  mapping.time = read_source_column(time, true);
   if (root.has("resample_period_s"))
     mapping.resample_period_s = root.number("resample_period_s", kPositive);
 

@@ -14,22 +14,30 @@ WamDriverConfig WamDriverConfig::load(const std::string& path) {
   return read(ConfigMap::load_file(path));
 }
 
+const ConfigSchema<WamDriverConfig>& wam_driver_config_schema() {
+  using C = WamDriverConfig;
+  static const ConfigSchema<C> schema{
+      {
+          field("product_manager_config", &C::product_manager_config, Presence::kOptional),
+          section("wam2", &C::wam2, arm_entry_schema()),
+          file_field("controller_file", &C::controller, load_impedance_controller_config),
+          field("control_period_s", &C::control_period_s, {1e-4, 0.01}),
+          field("sample_period_s", &C::sample_period_s, {1e-3, 10.0}),
+          field("approach_velocity_rad_per_s", &C::approach_velocity_rad_per_s, {1e-3, 2.0}),
+          field("approach_acceleration_rad_per_s2", &C::approach_acceleration_rad_per_s2,
+                {1e-3, 5.0}),
+          field("hand", &C::hand, Presence::kOptional),
+          field("reading_timeout_s", &C::reading_timeout_s, {0.01, 60.0}),
+      },
+      [](const ConfigMap& map, const C& config) {
+        if (config.sample_period_s < config.control_period_s)
+          throw map.error("sample_period_s", "must not be shorter than control_period_s");
+      }};
+  return schema;
+}
+
 WamDriverConfig WamDriverConfig::read(const ConfigMap& root) {
-  WamDriverConfig config;
-  config.product_manager_config = root.text_or("product_manager_config", "");
-  config.wam2 = read_arm_entry(root.map("wam2"));
-  config.controller = load_impedance_controller_config(file_beside(root, "controller_file"));
-  config.control_period_s = root.number("control_period_s", {1e-4, 0.01});
-  config.sample_period_s = root.number("sample_period_s", {1e-3, 10.0});
-  if (config.sample_period_s < config.control_period_s)
-    throw root.error("sample_period_s", "must not be shorter than control_period_s");
-  config.approach_velocity_rad_per_s = root.number("approach_velocity_rad_per_s", {1e-3, 2.0});
-  config.approach_acceleration_rad_per_s2 =
-      root.number("approach_acceleration_rad_per_s2", {1e-3, 5.0});
-  config.hand = root.boolean_or("hand", true);
-  config.reading_timeout_s = root.number("reading_timeout_s", {0.01, 60.0});
-  root.reject_unknown_keys();
-  return config;
+  return wam_driver_config_schema().read(root);
 }
 
 }  // namespace handover

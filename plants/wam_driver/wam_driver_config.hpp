@@ -30,5 +30,6 @@ struct WamDriverConfig {
   static WamDriverConfig load(const std::string& path);
   static WamDriverConfig read(const ConfigMap& root);
 };
+const ConfigSchema<WamDriverConfig>& wam_driver_config_schema();
 
 }  // namespace handover

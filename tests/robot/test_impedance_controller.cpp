@@ -105,7 +105,7 @@ TEST(ImpedanceController, ShippedConfigHasTheDocumentedGains) {
       "q3_damping_N_m_s_per_rad: 1\nmodel_mass_scale: 1\nstifness: 2\n",
       "gains.yaml");
   try {
-    read_impedance_controller_config(typo);
+    impedance_controller_config_schema().read(typo);
     FAIL() << "accepted an unknown key";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "gains.yaml:6: field 'stifness': unknown key");

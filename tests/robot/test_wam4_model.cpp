@@ -23,7 +23,7 @@ std::string error_after_edit(const std::string& from, const std::string& to) {
   if (at == std::string::npos) return "edit not applied: " + from;
   text.replace(at, from.size(), to);
   try {
-    read_wam4_parameters(ConfigMap::load_text(text, "arm.yaml"));
+    wam4_parameters_schema().read(ConfigMap::load_text(text, "arm.yaml"));
   } catch (const InputError& e) {
     return e.what();
   }

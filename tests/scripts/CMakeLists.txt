@@ -29,3 +29,11 @@ add_test(NAME docs_examples
   COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/run_docs.py ${PROJECT_SOURCE_DIR}
     $<TARGET_FILE_DIR:handover>)
 set_tests_properties(docs_examples PROPERTIES LABELS docs TIMEOUT 600)
+
+# The configuration reference is the program's own output (handover config-reference): a key
+# added, renamed or given another default in the code and not in docs/configuration.md fails.
+if(HANDOVER_WITH_BULLET)
+  add_test(NAME docs_configuration
+    COMMAND bash -c "$<TARGET_FILE:handover> config-reference | diff -u ${PROJECT_SOURCE_DIR}/docs/configuration.md -")
+  set_tests_properties(docs_configuration PROPERTIES LABELS unit)
+endif()
