@@ -213,13 +213,19 @@ typename ConfigSchema<T>::Field field(const std::string& key, V T::*member, Rang
 // A value member of a member struct, where the file groups it otherwise than the struct does.
 template <class T, class U, class V>
 typename ConfigSchema<T>::Field field(const std::string& key, U T::*outer, V U::*inner,
-                                      Range range = {}) {
+                                      Presence presence = Presence::kRequired, Range range = {}) {
   using namespace config_schema_detail;
-  return {describe<V>(key, Presence::kRequired, range),
-          [key, outer, inner, range](const ConfigMap& map, T& value) {
+  return {describe<V>(key, presence, range),
+          [key, outer, inner, presence, range](const ConfigMap& map, T& value) {
+            if (presence == Presence::kOptional && !map.has(key)) return;
             (value.*outer).*inner = read_value<V>(map, key, range);
           },
           [outer, inner](const T& value) { return show_value((value.*outer).*inner); }};
+}
+template <class T, class U, class V>
+typename ConfigSchema<T>::Field field(const std::string& key, U T::*outer, V U::*inner,
+                                      Range range) {
+  return field(key, outer, inner, Presence::kRequired, range);
 }
 
 // [low, high] with low <= high, both in `range`, into two members.

@@ -9,34 +9,60 @@ bool is_fig14_config(const ConfigMap& root) {
   return root.has("kind") && root.text("kind") == "fig14";
 }
 
+const ConfigSchema<Fig14Config>& fig14_config_schema() {
+  using O = Fig14Options;
+  static const ConfigSchema<O> options{
+      field("scenarios", &O::scenarios),
+      field("masses_kg", &O::masses_kg, {0.0, 100.0}),
+      field("trials", &O::trials, {2, 1e8}),
+      field("seed", &O::seed, Presence::kOptional, {0, 9e15}),
+      field("estimator", &O::estimator, Presence::kOptional),
+      field("k", &O::estimator_options, &EstimatorOptions::k, Presence::kOptional, {1, 100000}),
+  };
+  using C = Fig14Config;
+  // The task and model a plant runs by default when the file names none.
+  auto file_or_default = [](const std::string& key, std::string C::*member,
+                            std::string (*fallback)(const std::string&)) {
+    return custom<C>(describe_field(key, "file", Presence::kOptional, "the plant's default"),
+                     [key, member, fallback](const ConfigMap& root, C& c) {
+                       c.*member = root.has(key) ? path_beside(root.file(), root.text(key))
+                                                 : fallback(c.plant);
+                     });
+  };
+  static const ConfigSchema<C> schema{
+      custom<C>(describe_field("kind", "name", Presence::kRequired, "fig14"),
+                [](const ConfigMap& root, C&) { root.text("kind"); }),
+      field("name", &C::name),
+      field("plant", &C::plant, Presence::kOptional),
+      file_or_default("task", &C::task, default_task_path),
+      file_or_default("model", &C::model, default_model_path),
+      custom<C>(describe_field("plant_config", "file", Presence::kOptional),
+                [](const ConfigMap& root, C& c) {
+                  if (root.has("plant_config"))
+                    c.plant_config = path_beside(root.file(), root.text("plant_config"));
+                }),
+      flattened(&C::options, options),
+      custom<C>(describe_field("requirements", "{[scenario.]map_error_percent: {at_most}}",
+                               Presence::kOptional),
+                [](const ConfigMap& root, C& c) {
+                  if (root.has("requirements"))
+                    c.requirements = read_fig14_requirements(root, c.options.scenarios);
+                }),
+  };
+  return schema;
+}
+
 Fig14Config Fig14Config::load(const std::string& path) {
   Fig14Config c;
   c.file = path;
   c.text = read_text_file(path);
   const ConfigMap root = ConfigMap::load_text(c.text, path);
-  auto file_or = [&](const std::string& key, const std::string& fallback) {
-    return root.has(key) ? path_beside(path, root.text(key)) : fallback;
-  };
-  c.plant = root.text_or("plant", c.plant);
-  c.task = file_or("task", default_task_path(c.plant));
-  c.model = file_or("model", default_model_path(c.plant));
-  c.plant_config = file_or("plant_config", "");
+  fig14_config_schema().read_into(root, c);
   try {
     c.built_plant = make_plant(c.plant, c.plant_config);
   } catch (const std::invalid_argument& e) {
     throw root.error("plant", e.what());
   }
-  Fig14Options& options = c.options;
-  options.scenarios = root.text_list("scenarios");
-  options.masses_kg = root.numbers("masses_kg", 0, {0.0, 100.0});
-  options.trials = root.integer("trials", {2, 1e8});
-  options.seed = static_cast<uint64_t>(root.number_or("seed", 1, {0, 9e15}));
-  options.estimator = root.text_or("estimator", options.estimator);
-  options.estimator_options.k = root.integer_or("k", options.estimator_options.k, {1, 100000});
-  if (root.has("requirements")) c.requirements = read_fig14_requirements(root, options.scenarios);
-  root.text("kind");
-  c.name = root.text("name");
-  root.reject_unknown_keys();
   return c;
 }
 

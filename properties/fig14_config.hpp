@@ -41,6 +41,8 @@ struct Fig14Config {
   std::string fingerprint() const;
 };
 
+const ConfigSchema<Fig14Config>& fig14_config_schema();
+
 // Whether `root` is a Fig. 14 campaign file (kind: fig14).
 bool is_fig14_config(const ConfigMap& root);
 

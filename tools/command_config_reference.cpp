@@ -11,6 +11,7 @@
 #include "plants/plant_factory.hpp"
 #include "plants/wam_driver/wam_driver_config.hpp"
 #include "properties/campaign_config.hpp"
+#include "properties/fig14_config.hpp"
 #include "robot/impedance_controller.hpp"
 #include "robot/wam4_model.hpp"
 #include "tools/commands.hpp"
@@ -38,6 +39,8 @@ void print_reference() {
        impedance_dynamics_fields()},
       {"Task executive", "the `executive:` block of configs/task*.yaml", executive_fields()},
       {"Campaign", "configs/campaigns/*.yaml (kind: handover)", campaign_config_schema().fields()},
+      {"Fig. 14 campaign", "configs/campaigns/*fig14*.yaml (kind: fig14)",
+       fig14_config_schema().fields()},
   };
   std::cout << "# Configuration reference\n\n"
                "Every key the config files below may hold, as the code declares it "
