@@ -25,6 +25,9 @@ function(handover_test name)
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# orocos-kdl is the independent reference the arm model is tested against (tests/support/kdl_arm.hpp).
+find_package(orocos_kdl REQUIRED)
+
 add_subdirectory(core)
 add_subdirectory(pha)
 add_subdirectory(stl)

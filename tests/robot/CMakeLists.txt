@@ -1,5 +1,3 @@
-# orocos-kdl is the independent reference the arm model is tested against (tests/support/kdl_arm.hpp).
-find_package(orocos_kdl REQUIRED)
 handover_test(test_robot
   SOURCES test_arm_model.cpp test_impedance_controller.cpp test_reachability.cpp
           test_task_executive.cpp test_wam4_model.cpp

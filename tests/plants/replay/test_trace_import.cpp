@@ -4,11 +4,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "plants/endpoint/endpoint_plant.hpp"
 #include "plants/replay/trace_import.hpp"
+#include "support/kdl_arm.hpp"
 #include "support/libbarrett_log.hpp"
 #include "support/temp_dir.hpp"
 
@@ -172,8 +175,23 @@ Trace simulated_transfer(const Task& task) {
                   0.1);  // seed 3: another trial than the README's seed 7
 }
 
+// A libbarrett log's rows as numbers (no header, comma-separated).
+std::vector<std::vector<double>> read_log(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double>& row = rows.emplace_back();
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
+  }
+  return rows;
+}
+
 // docs/examples/wam4_log.csv is this run written as WAM2's libbarrett log; set
-// HANDOVER_WRITE_EXAMPLE=1 to write it anew. The shipped mapping gives the run back.
+// HANDOVER_WRITE_EXAMPLE=1 to write it anew. The shipped mapping gives the run back. The log is
+// written with the project's inverse kinematics and read with its forward kinematics, so a
+// wrong link would cancel out: orocos-kdl's own solvers check that the logged joints put the
+// tool where the run was, at the run's speed.
 TEST(TraceImport, TheLibbarrettExampleGivesBackTheSimulatedRun) {
   testing::TempDir dir;
   const Task task = TaskConfig::load(kConfigDir + "/task.yaml").task("transfer");
@@ -183,6 +201,20 @@ TEST(TraceImport, TheLibbarrettExampleGivesBackTheSimulatedRun) {
   const bool regenerate = std::getenv("HANDOVER_WRITE_EXAMPLE") != nullptr;
   const std::string log = regenerate ? example : dir.file("wam4_log.csv");
   testing::write_libbarrett_log(run, task, arm, 12.5, log);
+
+  testing::KdlArm kdl(arm.parameters());
+  const std::vector<std::vector<double>> rows = read_log(log);
+  ASSERT_EQ(rows.size(), run.samples.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 20u);
+    const JointVector q(rows[k][1], rows[k][2], rows[k][3], rows[k][4]);
+    const JointVector rates(rows[k][5], rows[k][6], rows[k][7], rows[k][8]);
+    const TraceSample& truth = run.samples[k];
+    EXPECT_LT((kdl.tool_pose(q).translation() - truth.position_m).norm(), 2e-5)
+        << "at " << truth.time_s << " s";
+    EXPECT_LT((kdl.position_jacobian(q) * rates - truth.velocity_m_per_s).norm(), 2e-4)
+        << "at " << truth.time_s << " s";
+  }
 
   const ImportMapping mapping = ImportMapping::load(kConfigDir + "/import/libbarrett_wam4.yaml");
   const Trace imported = import_trace(mapping, log, &task.plan);
