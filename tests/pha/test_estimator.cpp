@@ -41,7 +41,9 @@ TEST(Estimator, MakeEstimatorKnowsEveryNameAndRejectsOthers) {
 }
 
 // docs/model.md's requirement on the command windows: with uninformative observations (every mode
-// given the same dynamics) the mode probabilities after a window equal Table 1's row.
+// given the same dynamics) the mode probabilities after a window equal Table 1's row, and inside
+// it the outcome's step is uniform: after k of the window's N steps it has come with probability
+// k / N.
 TEST(Estimator, EveryEstimatorHoldsTable1WithUninformativeObservations) {
   for (const char* name : kEstimatorNames)
     for (int command = 0; command < 4; ++command)
@@ -54,11 +56,20 @@ TEST(Estimator, EveryEstimatorHoldsTable1WithUninformativeObservations) {
         auto estimator = make_estimator(name, discrete, {.k = 100});
         const Eigen::VectorXd y = Eigen::VectorXd::Constant(6, 0.4), u = y;
         estimator->initialise(y);
-        for (int k = 0; k < model.command_window_steps; ++k) estimator->step(command, u, y);
+        const Eigen::VectorXd row = model.transitions[command].row(from).transpose();
+        const int window = model.command_window_steps;
+        for (int k = 1; k <= window; ++k) {
+          estimator->step(command, u, y);
+          const double came = static_cast<double>(k) / window;
+          Eigen::VectorXd expected = came * row;
+          expected[from] += 1.0 - came;
+          EXPECT_LE((estimator->estimate().mode_probabilities - expected).cwiseAbs().maxCoeff(),
+                    1e-12)
+              << name << ": " << model.commands[command] << " from " << model.modes[from]
+              << " after step " << k;
+        }
         for (int k = 0; k < 5; ++k) estimator->step(-1, u, y);
-        const Eigen::VectorXd expected = model.transitions[command].row(from).transpose();
-        EXPECT_LE((estimator->estimate().mode_probabilities - expected).cwiseAbs().maxCoeff(),
-                  1e-12)
+        EXPECT_LE((estimator->estimate().mode_probabilities - row).cwiseAbs().maxCoeff(), 1e-12)
             << name << ": " << model.commands[command] << " from " << model.modes[from];
       }
 }

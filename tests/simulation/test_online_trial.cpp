@@ -99,6 +99,34 @@ TEST_F(OnlineTrialTest, ADelayedCommandActsLaterButIsRecordedWhenGiven) {
     EXPECT_EQ(late.trace.samples[row].command, on_time.trace.samples[row].command) << row;
 }
 
+// Sensor faults change what WAM2 reads, not what the arm does: under the scripted policy (which
+// ignores the estimate) the faulty run's plant is the clean run's, so its trace is the clean
+// trace with the glitch sample lowered by the glitch and the dropout's readings frozen at the
+// last reading before it.
+TEST_F(OnlineTrialTest, SensorFaultsAlterTheReadingsOnly) {
+  Task task = tasks.task("transfer");
+  task.plan.executive.policy = ExecutiveOptions::Policy::scripted;
+  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  OnlineTrialOptions faulty;
+  faulty.sensor_faults = {20.05, 1.0, 30.0, 0.25};
+  const OnlineTrial clean = run_online_trial(plant, 0.1, task, model, {2.05, 17, 5}, {});
+  const OnlineTrial trial = run_online_trial(plant, 0.1, task, model, {2.05, 17, 5}, faulty);
+  const std::vector<TraceSample>&a = clean.trace.samples, &b = trial.trace.samples;
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    const double t = a[k].time_s;
+    Eigen::Vector3d position = a[k].position_m, velocity = a[k].velocity_m_per_s;
+    if (t > 20.05 && t < 21.05) {  // samples 201..210: frozen at sample 200
+      position = a[200].position_m;
+      velocity = a[200].velocity_m_per_s;
+    }
+    if (std::abs(t - 30.0) < 0.05) position.z() -= 0.25;
+    EXPECT_EQ(b[k].position_m, position) << "at " << t << " s";
+    EXPECT_EQ(b[k].velocity_m_per_s, velocity) << "at " << t << " s";
+    EXPECT_EQ(b[k].mode, a[k].mode) << "at " << t << " s";
+  }
+}
+
 // The observer sees the plant's state once per trace sample, at that sample's time, and the
 // trial it watches is the one it would be unwatched.
 TEST_F(OnlineTrialTest, TheObserverSeesThePlantAtEverySample) {
