@@ -6,7 +6,8 @@ counts every source file of a library folder (its .cpp and .hpp files; tests, be
 the fuzz harnesses are not libraries), prints one row per library and fails when a library's
 line or branch coverage is below its floor in scripts/coverage_floor.json. The floor may only
 rise: --write-floor sets it to the measured values rounded down to a whole percent, and only
-when none is below its floor.
+when none is below its floor (branch coverage varies by a few tenths between runs; lower a
+floor set just above a whole percent by hand, docs/testing.md).
 
 Usage: coverage.py BUILD [--gcov-executable CMD] [--floor FILE] [--write-floor]
 """
@@ -74,10 +75,11 @@ def main():
             covered, total = counts[library][kind]
             value = percent(covered, total)
             measured[library][kind] = value
-            cells += [f"{covered} / {total}", f"{value:.1f} %"]
+            shown = math.floor(10.0 * value) / 10.0  # cut, not rounded: 52.98 % is not 53.0 %
+            cells += [f"{covered} / {total}", f"{shown:.1f} %"]
             least = floor.get(library, {}).get(kind)
             if least is not None and value < least:
-                below.append(f"{library} {kind} coverage {value:.1f} % is below its floor "
+                below.append(f"{library} {kind} coverage {shown:.1f} % is below its floor "
                              f"{least} %")
         print(f"| {library} | " + " | ".join(cells) + " |")
 
