@@ -4,6 +4,9 @@
 # Nothing hand-over specific.
 # Boost.Math is header-only (Debian package libboost-dev); only the .cpp files use it.
 find_package(Boost 1.74 REQUIRED)
+# pagmo2's global optimisers for falsification (Debian package libpagmo-dev); only
+# pagmo_falsification.cpp includes its headers.
+find_package(Pagmo REQUIRED)
 
 add_library(handover_campaign
   campaign_diff.cpp
@@ -14,9 +17,11 @@ add_library(handover_campaign
   distributed_campaign.cpp
   distribution.cpp
   falsification.cpp
+  falsification_search.cpp
   html.cpp
   index_order.cpp
   junit_xml.cpp
+  pagmo_falsification.cpp
   progress_reporter.cpp
   requirement.cpp
   sequential_test.cpp
@@ -28,7 +33,7 @@ add_library(handover_campaign
 add_library(handover::campaign ALIAS handover_campaign)
 target_link_libraries(handover_campaign
   PUBLIC handover::core TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers)
+  PRIVATE Boost::headers Pagmo::pagmo)
 if(HANDOVER_WITH_MPI)
   target_sources(handover_campaign PRIVATE mpi_trial_executor.cpp)
   set_source_files_properties(distributed_campaign.cpp PROPERTIES COMPILE_DEFINITIONS HANDOVER_WITH_MPI)

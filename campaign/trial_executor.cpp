@@ -29,6 +29,15 @@ TrialRecord run_timed_trial(const TrialFunction& run_trial, uint64_t index) {
 
 }  // namespace
 
+std::vector<TrialOutcome> run_trials_in_order(TrialExecutor& executor, uint64_t count) {
+  std::vector<uint64_t> indices(count);
+  for (uint64_t i = 0; i < count; ++i) indices[i] = i;
+  std::vector<TrialOutcome> outcomes(count);
+  executor.run(indices,
+               [&](TrialRecord record) { outcomes[record.index] = std::move(record.outcome); });
+  return outcomes;
+}
+
 ThreadTrialExecutor::ThreadTrialExecutor(int threads, TrialFunction run_trial)
     : arena_(threads > 0 ? threads : tbb::task_arena::automatic),
       run_trial_(std::move(run_trial)) {}

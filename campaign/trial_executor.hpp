@@ -29,6 +29,9 @@ class TrialExecutor {
   virtual void run(const std::vector<uint64_t>& indices, const Finished& finished) = 0;
 };
 
+// Runs trials 0 .. count − 1 on `executor` and returns their outcomes in index order.
+std::vector<TrialOutcome> run_trials_in_order(TrialExecutor& executor, uint64_t count);
+
 class ThreadTrialExecutor final : public TrialExecutor {
  public:
   // `threads` 0: as many as oneTBB sees.

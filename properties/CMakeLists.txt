@@ -10,6 +10,8 @@ add_library(handover_properties
   coverage.cpp
   estimate_signals.cpp
   failure_traces.cpp
+  falsification_report.cpp
+  falsification_validation.cpp
   fig14.cpp
   fig14_campaign.cpp
   fig14_config.cpp

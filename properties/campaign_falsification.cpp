@@ -4,12 +4,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include "campaign/trial_executor.hpp"
 #include "properties/counterexample.hpp"
 
 namespace handover {
 
 nlohmann::json CampaignFalsification::to_json() const {
   return {{"property", property},
+          {"optimiser", to_string(optimiser)},
+          {"seed", seed},
           {"trial", trial},
           {"robustness",
            std::isfinite(robustness) ? nlohmann::json(robustness) : nlohmann::json(nullptr)},
@@ -17,11 +20,26 @@ nlohmann::json CampaignFalsification::to_json() const {
           {"parameters", parameters},
           {"varied", varied},
           {"evaluations", evaluations},
+          {"first_failure", first_failure ? nlohmann::json(*first_failure) : nlohmann::json()},
           {"reproduce", reproduce}};
 }
 
+double property_robustness(const TrialOutcome& outcome, const std::string& property) {
+  const auto verdict = outcome.verdicts.find(property);
+  if (verdict == outcome.verdicts.end()) {
+    std::string known;
+    for (const auto& [name, holds] : outcome.verdicts) known += (known.empty() ? "" : ", ") + name;
+    throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
+                                known);
+  }
+  const nlohmann::json& margins = outcome.details["robustness"];
+  if (margins.contains(property)) return margins[property].get<double>();
+  return verdict->second ? std::numeric_limits<double>::infinity()
+                         : -std::numeric_limits<double>::infinity();
+}
+
 CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property,
-                              uint64_t trial, const FalsificationOptions& options) {
+                              uint64_t trial, const FalsificationOptions& options, int threads) {
   const TrialParameters drawn = campaign.draw_parameters(trial);
   std::vector<FalsificationBound> box;
   for (const auto& [name, distribution] : campaign.config().parameters)
@@ -35,28 +53,27 @@ CampaignFalsification falsify(const HandoverCampaign& campaign, const std::strin
     for (size_t i = 0; i < box.size(); ++i) p[box[i].name] = values[i];
     return p;
   };
-  auto robustness = [&](const std::vector<double>& values) {
-    const TrialOutcome outcome = campaign.run(trial, with(values)).outcome;
-    const auto verdict = outcome.verdicts.find(property);
-    if (verdict == outcome.verdicts.end()) {
-      std::string known;
-      for (const auto& [name, holds] : outcome.verdicts)
-        known += (known.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
-                                  known);
-    }
-    const nlohmann::json& margins = outcome.details["robustness"];
-    if (margins.contains(property)) return margins[property].get<double>();
-    return verdict->second ? std::numeric_limits<double>::infinity()
-                           : -std::numeric_limits<double>::infinity();
+  // Point i of the batch under way runs as the executor's trial i.
+  const std::vector<std::vector<double>>* batch = nullptr;
+  ThreadTrialExecutor executor(
+      threads, [&](uint64_t i) { return campaign.run(trial, with((*batch)[i])).outcome; });
+  auto robustness = [&](const std::vector<std::vector<double>>& points) {
+    batch = &points;
+    std::vector<double> values;
+    for (const TrialOutcome& outcome : run_trials_in_order(executor, points.size()))
+      values.push_back(property_robustness(outcome, property));
+    return values;
   };
-  const FalsificationSummary summary = minimise_robustness(box, robustness, options);
+  const FalsificationSummary summary = minimise_batch_robustness(box, robustness, options);
   CampaignFalsification result;
   result.property = property;
+  result.optimiser = options.optimiser;
+  result.seed = options.seed;
   result.trial = trial;
   result.parameters = with(summary.best);
   result.robustness = summary.robustness;
   result.evaluations = summary.evaluations;
+  result.first_failure = summary.first_failure;
   for (const FalsificationBound& b : box) result.varied.push_back(b.name);
   result.reproduce = reproduce_command(campaign.config(), trial, result.parameters);
   return result;

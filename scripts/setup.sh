@@ -11,5 +11,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   cmake ninja-build g++ libeigen3-dev libsundials-dev libyaml-cpp-dev nlohmann-json3-dev \
   libcli11-dev libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev \
   liborocos-kdl-dev libbullet-dev libbullet-extras-dev \
-  libboost-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy python3-yaml clang \
+  libboost-dev libpagmo-dev libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy python3-yaml clang \
   libfuzzer-14-dev llvm gcovr clang-format slurm-wlm munge chromium >/dev/null

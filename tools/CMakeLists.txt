@@ -6,6 +6,7 @@ add_executable(handover
   command_compare.cpp
   command_config_reference.cpp
   command_diff.cpp
+  command_falsify.cpp
   command_estimate.cpp
   command_fig14.cpp
   command_import.cpp

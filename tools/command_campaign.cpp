@@ -15,7 +15,6 @@
 #include "core/shipped_config.hpp"
 #include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
-#include "properties/campaign_falsification.hpp"
 #include "properties/campaign_report_html.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/coverage.hpp"
@@ -23,6 +22,7 @@
 #include "properties/fig14_campaign.hpp"
 #include "properties/fig14_config.hpp"
 #include "properties/kept_failures.hpp"
+#include "tools/command_falsify.hpp"
 #include "tools/commands.hpp"
 
 namespace handover::cli {
@@ -36,10 +36,13 @@ struct CampaignCommandOptions {
   std::vector<std::string> overrides;
   std::string trace;
   std::string junit;                       // a JUnit XML report to write
-  std::string falsify;                     // a property to search for failures of
   std::optional<std::string> keep_traces;  // "all" or a number: overrides failure_traces.first
-  FalsificationOptions falsification;
+  FalsifyCommandOptions falsification;
 };
+
+bool falsifies(const CampaignCommandOptions& o) {
+  return !o.falsification.properties.empty() || !o.falsification.validate.empty();
+}
 
 // Checks, before any work, that `directory`/`name` can be written: the directory is made if
 // missing (as the write would make it); an existing file there is replaced only when done.
@@ -166,22 +169,9 @@ void run_fig14_campaign(const CampaignCommandOptions& o, const CampaignProcesses
 }
 
 void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
-  FalsificationOptions options = o.falsification;
-  options.seed = campaign.config().seed;
-  const uint64_t trial = o.trial.value_or(0);
   check_output_file(o.output, "falsification.json");
-  const CampaignFalsification found = falsify(campaign, o.falsify, trial, options);
-  std::filesystem::create_directories(o.output);
-  AtomicFile file(o.output + "/falsification.json");
-  file.stream() << found.to_json().dump(2) << '\n';
-  file.commit();
-  std::cout << "Falsifying " << found.property << " on trial " << trial << " over";
-  for (const std::string& name : found.varied) std::cout << ' ' << name;
-  std::cout << ": lowest robustness " << found.robustness << " in " << found.evaluations
-            << " runs (" << (found.robustness < 0.0 ? "falsified" : "not falsified") << ") at:";
-  for (const auto& [name, value] : found.parameters) std::cout << ' ' << name << '=' << value;
-  std::cout << "\nReproduce: " << found.reproduce << "\nDetails in " << o.output
-            << "/falsification.json.\n";
+  check_output_file(o.output, "falsification.csv");
+  run_falsification(campaign, o.falsification, o.trial.value_or(0), o.threads, o.output);
 }
 
 // The campaign's reports, reduced from the trials the estimates use as they come (in index
@@ -331,33 +321,25 @@ void add_campaign_command(CLI::App& app) {
                    "Keep the traces of the first N failing trials (or all) besides the worst per "
                    "property (default: the campaign's failure_traces, else 10)")
       ->check(CLI::IsMember({"all"}) | CLI::NonNegativeNumber);
-  command->add_option("--falsify", options->falsify,
-                      "Search the parameters' ranges for the lowest robustness of this property "
-                      "(suite.property) on trial --trial (default 0); writes falsification.json");
-  command
-      ->add_option("--samples", options->falsification.samples,
-                   "With --falsify: uniform draws over the box before the local search")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  command
-      ->add_option("--evaluations", options->falsification.max_evaluations,
-                   "With --falsify: runs in all")
-      ->check(CLI::Range(1, 10000000))
-      ->capture_default_str();
+  add_falsify_options(*command, options->falsification);
   command->callback([options] {
     const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
     if (!options->junit.empty()) {
-      if (options->trial || !options->falsify.empty())
-        throw std::invalid_argument("--junit reports a whole campaign, not --trial or --falsify");
+      if (options->trial || falsifies(*options))
+        throw std::invalid_argument(
+            "--junit reports a whole campaign, not --trial, --falsify or --validate");
       check_writable(options->junit);  // before the campaign, not after it
     }
     const ConfigMap root = ConfigMap::load_file(options->file);
     if (is_fig14_config(root)) return run_fig14_campaign(*options, processes);
-    if (processes.size() > 1 && (options->trial || !options->falsify.empty()))
+    if (processes.size() > 1 && (options->trial || falsifies(*options)))
       throw std::invalid_argument(
-          "a single --trial or --falsify runs in one process; start it without mpirun or srun");
+          "--trial, --falsify and --validate run in one process; start them without mpirun or "
+          "srun");
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
-    if (!options->falsify.empty()) return run_falsification(campaign, *options);
+    if (!options->falsification.validate.empty())
+      return run_validation(campaign, options->falsification.validate, options->threads);
+    if (!options->falsification.properties.empty()) return run_falsification(campaign, *options);
     if (options->trial) return run_one_trial(campaign, *options);
     if (!options->overrides.empty() || !options->trace.empty())
       throw std::invalid_argument("--set and --trace go with --trial");

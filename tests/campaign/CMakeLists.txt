@@ -7,7 +7,7 @@ handover_test(test_campaign
     test_progress_reporter.cpp test_trial_executor.cpp test_trial_log.cpp
   LIBRARIES handover::campaign)
 handover_test(test_campaign_shrink
-  SOURCES test_falsification.cpp test_shrink.cpp
+  SOURCES test_falsification.cpp test_pagmo_falsification.cpp test_shrink.cpp
   LIBRARIES handover::campaign)
 if(HANDOVER_WITH_MPI)
   handover_test(test_campaign_mpi SOURCES test_mpi_trial_executor.cpp

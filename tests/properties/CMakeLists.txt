@@ -9,3 +9,6 @@ handover_test(test_properties_handover_campaign
 handover_test(test_properties_coverage
   SOURCES test_coverage.cpp
   LIBRARIES handover::properties)
+handover_test(test_properties_falsification
+  SOURCES test_falsification_report.cpp test_falsification_validation.cpp
+  LIBRARIES handover::properties)

@@ -8,6 +8,7 @@
 #include "properties/campaign_falsification.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/handover_campaign.hpp"
+#include "support/glitch_campaign.hpp"
 #include "support/input_error.hpp"
 #include "support/temp_dir.hpp"
 
@@ -16,29 +17,12 @@ namespace {
 
 using testing::input_error_message;
 
-const std::string kConfigDir = HANDOVER_CONFIG_DIR;
-
-// A small campaign whose only fault is a large one-sample encoder glitch in the carry phase.
 std::string campaign_text(const std::string& extra = "") {
-  return "name: glitch\nseed: 5\nplant_config: " + kConfigDir +
-         "/plant_endpoint.yaml\ntask: " + kConfigDir + "/task.yaml\nmodel: " + kConfigDir +
-         "/pha_model.yaml\n" +
-         "policy: estimate-driven\nscenarios: [transfer]\n"
-         "parameters:\n  object_mass_kg: 2.05\n  fault.glitch_time_s: 40.0\n"
-         "  fault.glitch_magnitude_m: {uniform: [0.3, 0.4], nominal: 0.0}\n"
-         "suites: [SUITE]\ntrials: 4\n" +
-         extra;
+  return testing::glitch_campaign_text(extra);
 }
 
-// WAM2 carrying 2.05 kg sags about 4 cm below its set point; 10 cm is far from nominal.
-const std::string kSuite =
-    "name: z\nproperties:\n  - name: z_near_setpoint\n"
-    "    formula: always[0,60] abs(pos_z - xd2_z) < 0.1\n";
-
-CampaignConfig config_from(const testing::TempDir& dir, std::string text) {
-  const std::string suite = dir.write("suite.yaml", kSuite);
-  text.replace(text.find("SUITE"), 5, suite);
-  return CampaignConfig::load(dir.write("campaign.yaml", text));
+CampaignConfig config_from(const testing::TempDir& dir, const std::string& text) {
+  return testing::glitch_campaign(dir, text);
 }
 
 KeptFailures kept_of(const HandoverCampaign& campaign, const std::vector<TrialRecord>& records,
