@@ -64,3 +64,6 @@ endif()
 # exit 77, where Chromium is missing or cannot start).
 handover_cli_test(cli_report test_report.sh)
 set_tests_properties(cli_report PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
+
+# Issue 20: --falsify --repeat with a pagmo2 optimiser, the validation CSV and --validate.
+handover_cli_test(cli_falsify test_falsify.sh)
