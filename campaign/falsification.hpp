@@ -38,7 +38,7 @@ struct FalsificationOptions {
   uint64_t seed = 1;
   uint64_t samples = 20;           // compass: uniform draws over the box before the local search
   uint64_t max_evaluations = 100;  // the simulation budget: calls to the objective in all
-  uint64_t population = 10;        // population of the pagmo2 optimisers (and uniform's batch)
+  uint64_t population = 10;        // pagmo2's population; uniform draws go in batches this size
   double initial_step = 0.25;      // compass step, as a share of each parameter's range
   double tolerance = 1e-3;         // stop when the step falls below this share of the range
   bool stop_at_failure = false;    // stop at the first negative robustness

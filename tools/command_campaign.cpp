@@ -324,6 +324,7 @@ void add_campaign_command(CLI::App& app) {
   add_falsify_options(*command, options->falsification);
   command->callback([options] {
     const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
+    check_falsify_options(options->falsification);
     if (!options->junit.empty()) {
       if (options->trial || falsifies(*options))
         throw std::invalid_argument(

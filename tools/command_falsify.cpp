@@ -1,6 +1,7 @@
 #include "tools/command_falsify.hpp"
 
 #include <iostream>
+#include <stdexcept>
 
 #include "core/atomic_file.hpp"
 #include "properties/falsification_report.hpp"
@@ -63,6 +64,13 @@ void add_falsify_options(CLI::App& command, FalsifyCommandOptions& options) {
   command.add_option("--validate", options.validate,
                      "Re-simulate every falsified row of this validation CSV (falsification.csv) "
                      "and confirm that it fails again; exit 2 when one does not");
+}
+
+void check_falsify_options(const FalsifyCommandOptions& options) {
+  if (options.repeat && options.properties.empty())
+    throw std::invalid_argument("--repeat goes with --falsify");
+  if (!options.validate.empty() && !options.properties.empty())
+    throw std::invalid_argument("--validate re-simulates a CSV; run it without --falsify");
 }
 
 void run_falsification(const HandoverCampaign& campaign, const FalsifyCommandOptions& options,

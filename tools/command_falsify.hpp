@@ -21,6 +21,8 @@ struct FalsifyCommandOptions {
 };
 
 void add_falsify_options(CLI::App& command, FalsifyCommandOptions& options);
+// Throws std::invalid_argument for --repeat without --falsify, or --falsify with --validate.
+void check_falsify_options(const FalsifyCommandOptions& options);
 
 // Writes <output>/falsification.json and <output>/falsification.csv (the caller has checked
 // that both can be written) and prints the result or the report's table.

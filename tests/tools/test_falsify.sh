@@ -67,6 +67,9 @@ for bad in "--optimiser cma-es" "--falsify bench.no_such" "--optimiser sade --po
   [ ! -e refused/falsification.json ] || fail "$bad wrote falsification.json"
 done
 grep -q "population of at least 7" refused.log || fail "the population's error: $(cat refused.log)"
+"$cli" campaign bench.yaml --repeat 3 -o refused > refused.log 2>&1 && fail "--repeat without --falsify was accepted"
+grep -q "repeat goes with --falsify" refused.log || fail "--repeat alone: $(cat refused.log)"
+[ ! -e refused/trials.jsonl ] || fail "--repeat alone ran the campaign"
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
