@@ -174,6 +174,25 @@ TEST(HandoverCampaign, FalsificationFindsTheLargestGlitch) {
   EXPECT_THROW(falsify(campaign, "z.no_such_property", 0, options), std::invalid_argument);
 }
 
+// PSO evaluates each generation as a batch of trials on the executor's threads: the search, and
+// when it first failed, do not depend on how many threads ran the batches.
+TEST(HandoverCampaign, FalsificationIsTheSameOnAnyNumberOfThreads) {
+  testing::TempDir dir;
+  const HandoverCampaign campaign(
+      config_from(dir, testing::glitch_campaign_text("", "[0.0, 0.1]")));
+  FalsificationOptions options;
+  options.optimiser = Optimiser::pso;
+  options.population = 7;
+  options.max_evaluations = 21;
+  const CampaignFalsification one = falsify(campaign, "z.z_near_setpoint", 0, options, 1);
+  const CampaignFalsification two = falsify(campaign, "z.z_near_setpoint", 0, options, 2);
+  EXPECT_EQ(one.evaluations, 21u);
+  EXPECT_EQ(two.parameters, one.parameters);
+  EXPECT_EQ(two.robustness, one.robustness);
+  EXPECT_EQ(two.first_failure, one.first_failure);
+  EXPECT_LT(one.robustness, 0.0);  // glitches above about 6 cm break the 10 cm bound
+}
+
 TEST(HandoverCampaign, RejectsBadCampaignFiles) {
   testing::TempDir dir;
   EXPECT_THROW(config_from(dir, campaign_text("target_half_width: 0.1\n")),
