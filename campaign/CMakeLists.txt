@@ -1,6 +1,6 @@
 # The generic Monte-Carlo engine: parameter distributions, trial executors (threads, MPI),
 # the resumable trial log, statistics, sequential tests and requirements, shrinking and
-# falsification, JUnit reports.
+# falsification, rare-event estimation, JUnit reports.
 # Nothing hand-over specific.
 # Boost.Math is header-only (Debian package libboost-dev); only the .cpp files use it.
 find_package(Boost 1.74 REQUIRED)
@@ -18,6 +18,7 @@ add_library(handover_campaign
   index_order.cpp
   junit_xml.cpp
   progress_reporter.cpp
+  rare_event.cpp
   requirement.cpp
   sequential_test.cpp
   shrink.cpp

@@ -65,6 +65,17 @@ double Distribution::draw(RandomStream& stream) const {
   const double gate = stream.uniform(0.0, 1.0);
   const double u = stream.uniform(0.0, 1.0);
   const double g = stream.normal(0.0, 1.0);
+  return value(gate, u, g);
+}
+
+double Distribution::value_at(bool drawn, double input) const {
+  if (kind_ == Kind::choice) return value(drawn ? 0.0 : 1.0, (input + 0.5) / values_.size(), 0.0);
+  // Φ(z) reaches 1 for z above about 8.3 in doubles; a uniform draw never does.
+  const double u = std::min(0.5 * std::erfc(-input / std::sqrt(2.0)), std::nextafter(1.0, 0.0));
+  return value(drawn ? 0.0 : 1.0, u, input);
+}
+
+double Distribution::value(double gate, double u, double g) const {
   if (probability_ && gate >= *probability_) return *nominal_;
   switch (kind_) {
     case Kind::constant:

@@ -21,6 +21,18 @@ class Distribution {
                            std::optional<double> fallback_nominal, Range range);
 
   double draw(RandomStream& stream) const;
+  // The parts of a draw, for a search that steers them (campaign/rare_event.hpp): the gate of
+  // `probability:` (the value with this probability, else the nominal), and the draw itself, a
+  // continuous one (uniform, normal) or one of choices() values.
+  std::optional<double> gate_probability() const { return probability_; }
+  bool continuous() const { return kind_ == Kind::uniform || kind_ == Kind::normal; }
+  size_t choices() const { return kind_ == Kind::choice ? values_.size() : 0; }
+  // The value draw() gives when the gate let the draw through (`drawn`; no gate always does)
+  // and the draw is `input`: for a uniform a standard normal z through u = Φ(z), for a normal z
+  // itself, for a choice the index of the value; a constant ignores it. With the gate open with
+  // gate_probability() and a standard normal z (a uniformly chosen index), it has draw()'s
+  // distribution.
+  double value_at(bool drawn, double input) const;
   std::optional<double> nominal() const { return nominal_; }
   // The interval draws fall in (for shrinking's bounds).
   double lower() const;
@@ -28,6 +40,8 @@ class Distribution {
 
  private:
   enum class Kind { constant, uniform, normal, choice };
+  double value(double gate, double u, double g) const;  // gate, u in [0, 1); g standard normal
+
   Kind kind_ = Kind::constant;
   std::vector<double> values_;  // constant: {v}; uniform: {a, b}; normal: {μ, σ}; choice: all
   std::optional<double> probability_;

@@ -35,11 +35,6 @@ void check_half_width(double half_width) {
   }
 }
 
-// z(1-α/2), the two-sided standard normal quantile.
-double normal_quantile(double confidence) {
-  return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
-}
-
 // The Clopper-Pearson bounds for k successes in n trials, k real in [0, n].
 ProbabilityInterval clopper_pearson_bounds(double k, double n, double confidence) {
   const double alpha = 1.0 - confidence;
@@ -79,6 +74,10 @@ MeanInterval student_t_interval(double n, double mean, double squared_deviations
 }
 
 }  // namespace
+
+double normal_quantile(double confidence) {
+  return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
+}
 
 ProbabilityInterval clopper_pearson_interval(uint64_t successes, uint64_t trials,
                                              double confidence) {

@@ -29,6 +29,9 @@ struct MeanInterval {
   double upper = 0.0;
 };
 
+// z(1-α/2), the two-sided standard normal quantile of a confidence level.
+double normal_quantile(double confidence);
+
 // mean ± t(1-α/2; n-1)·s/√n with the Student t quantile; needs at least two values.
 MeanInterval mean_confidence_interval(const std::vector<double>& values, double confidence);
 

@@ -14,6 +14,7 @@ enum class RandomPurpose : uint64_t {
   command_timing = 3,
   campaign_parameters = 4,
   falsification = 5,
+  rare_event = 6,
 };
 
 class RandomStream {

@@ -1,10 +1,11 @@
 # The hand-over harness: the task's signals and property suites, the hand-over campaign
-# (trial parameters, faults, counterexamples, falsification) and Fig. 14 (a campaign and its
+# (trial parameters, faults, counterexamples, falsification, rare-event estimates) and Fig. 14 (a campaign and its
 # report).
 add_library(handover_properties
   campaign_config.cpp
   campaign_falsification.cpp
   campaign_output.cpp
+  campaign_rare_event.cpp
   campaign_report_html.cpp
   counterexample.cpp
   coverage.cpp

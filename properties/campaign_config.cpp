@@ -202,6 +202,7 @@ const ConfigSchema<CampaignConfig>& campaign_config_schema() {
           field("shrink", &C::shrink, Presence::kOptional),
           section("failure_traces", &C::failure_traces, failure_traces_schema(),
                   Presence::kOptional),
+          section("rare_event", &C::rare_event, rare_event_options_schema(), Presence::kOptional),
       },
       [](const ConfigMap& root, const C& c) {
         plant_of(root, c);
@@ -221,6 +222,7 @@ CampaignConfig CampaignConfig::parse(const std::string& text, const std::string&
   c.file = path;
   c.text = text;
   campaign_config_schema().read_into(ConfigMap::load_text(c.text, path), c);
+  c.rare_event.seed = c.seed;
   return c;
 }
 

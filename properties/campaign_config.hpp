@@ -24,12 +24,15 @@
 //     outcome.unsafe: {at_most: 0.05} # or P(it holds) ≤ 0.05: the rate of an indicator
 //   failure_traces: {worst_per_property: 5, first: 10}   # optional: which failing traces to
 //                                     # keep (first: all keeps every one); the defaults shown
+//   rare_event: {samples_per_stage: 1000, final_samples: 2000}   # optional: --rare-event's
+//                                     # cross-entropy options (campaign/rare_event.hpp)
 #include <map>
 #include <string>
 #include <vector>
 
 #include "campaign/campaign_runner.hpp"
 #include "campaign/distribution.hpp"
+#include "campaign/rare_event.hpp"
 #include "core/config_overrides.hpp"
 #include "core/config_schema.hpp"
 
@@ -66,7 +69,8 @@ struct CampaignConfig {
   std::vector<Requirement> requirements;  // in file order
   bool shrink = true;  // shrink the worst failing trial's parameters toward nominal
   KeptFailureCounts failure_traces;
-  std::string text;  // the file's bytes, for the fingerprint
+  RareEventOptions rare_event;  // for --rare-event (its seed is set to the campaign's)
+  std::string text;             // the file's bytes, for the fingerprint
 
   static CampaignConfig load(const std::string& path);
   // `text` as if read from `path` (relative file names resolve beside it).

@@ -1,7 +1,6 @@
 #include "properties/campaign_falsification.hpp"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "properties/counterexample.hpp"
@@ -37,18 +36,11 @@ CampaignFalsification falsify(const HandoverCampaign& campaign, const std::strin
   };
   auto robustness = [&](const std::vector<double>& values) {
     const TrialOutcome outcome = campaign.run(trial, with(values)).outcome;
-    const auto verdict = outcome.verdicts.find(property);
-    if (verdict == outcome.verdicts.end()) {
-      std::string known;
-      for (const auto& [name, holds] : outcome.verdicts)
-        known += (known.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
-                                  known);
-    }
-    const nlohmann::json& margins = outcome.details["robustness"];
-    if (margins.contains(property)) return margins[property].get<double>();
-    return verdict->second ? std::numeric_limits<double>::infinity()
-                           : -std::numeric_limits<double>::infinity();
+    if (const std::optional<double> r = property_robustness(outcome, property)) return *r;
+    std::string known;
+    for (const auto& [name, holds] : outcome.verdicts) known += (known.empty() ? "" : ", ") + name;
+    throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
+                                known);
   };
   const FalsificationSummary summary = minimise_robustness(box, robustness, options);
   CampaignFalsification result;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -216,6 +217,16 @@ CampaignOptions HandoverCampaign::runner_options(const std::string& output_direc
   options.sequential = config_.sequential;
   options.requirements = config_.requirements;
   return options;
+}
+
+std::optional<double> property_robustness(const TrialOutcome& outcome,
+                                          const std::string& property) {
+  const auto verdict = outcome.verdicts.find(property);
+  if (verdict == outcome.verdicts.end()) return std::nullopt;
+  const nlohmann::json& margins = outcome.details.value("robustness", nlohmann::json::object());
+  if (margins.contains(property)) return margins[property].get<double>();
+  return verdict->second ? std::numeric_limits<double>::infinity()
+                         : -std::numeric_limits<double>::infinity();
 }
 
 }  // namespace handover

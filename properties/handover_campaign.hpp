@@ -3,6 +3,7 @@
 // on the plant with the estimator and executive in the loop, and checks the property suites and
 // the task outcome. Constant after construction, so trials run concurrently.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,10 @@ class HandoverCampaign {
   PlantChoice nominal_plant_;  // for trials that change none of the plant's numbers
   std::vector<PropertySuite> suites_;
 };
+
+// The robustness of `property` in a hand-over trial's outcome: its margin when the trial recorded
+// a finite one, else +inf when it held and −inf when it failed; none when the trial (an errored
+// one, or a scenario the property does not apply to) gave no verdict for it.
+std::optional<double> property_robustness(const TrialOutcome& outcome, const std::string& property);
 
 }  // namespace handover

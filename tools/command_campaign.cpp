@@ -16,6 +16,7 @@
 #include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
 #include "properties/campaign_falsification.hpp"
+#include "properties/campaign_rare_event.hpp"
 #include "properties/campaign_report_html.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/coverage.hpp"
@@ -37,6 +38,7 @@ struct CampaignCommandOptions {
   std::string trace;
   std::string junit;                       // a JUnit XML report to write
   std::string falsify;                     // a property to search for failures of
+  std::string rare_event;                  // a property whose failure probability to estimate
   std::optional<std::string> keep_traces;  // "all" or a number: overrides failure_traces.first
   FalsificationOptions falsification;
 };
@@ -182,6 +184,23 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
   for (const auto& [name, value] : found.parameters) std::cout << ' ' << name << '=' << value;
   std::cout << "\nReproduce: " << found.reproduce << "\nDetails in " << o.output
             << "/falsification.json.\n";
+}
+
+void run_rare_event(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+  check_output_file(o.output, "rare_event.json");
+  std::cerr << "Estimating P(" << o.rare_event << " fails) by cross-entropy importance sampling, "
+            << campaign.config().rare_event.samples_per_stage << " runs a stage\n";
+  const CampaignRareEvent found = estimate_failure_probability(
+      campaign, o.rare_event, o.threads, [](const RareEventStage& stage, uint64_t simulations) {
+        std::cerr << "  level " << stage.level << ", " << stage.failures << " of " << stage.samples
+                  << " failing (" << simulations << " runs so far)\n";
+      });
+  AtomicFile file(o.output + "/rare_event.json");
+  file.stream() << found.to_json().dump(2) << '\n';
+  file.commit();
+  std::cout << "Rare-event estimate over " << found.inputs.size()
+            << " steered inputs (the scenario, each parameter's draw and gate):\n"
+            << found.table() << "Details in " << o.output << "/rare_event.json.\n";
 }
 
 // The campaign's reports, reduced from the trials the estimates use as they come (in index
@@ -344,20 +363,34 @@ void add_campaign_command(CLI::App& app) {
                    "With --falsify: runs in all")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
+  command->add_option("--rare-event", options->rare_event,
+                      "Estimate the probability that this property (suite.property) fails, by "
+                      "cross-entropy importance sampling (the campaign's rare_event: options); "
+                      "writes rare_event.json");
   command->callback([options] {
     const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
     if (!options->junit.empty()) {
-      if (options->trial || !options->falsify.empty())
-        throw std::invalid_argument("--junit reports a whole campaign, not --trial or --falsify");
+      if (options->trial || !options->falsify.empty() || !options->rare_event.empty())
+        throw std::invalid_argument(
+            "--junit reports a whole campaign, not --trial, --falsify or --rare-event");
       check_writable(options->junit);  // before the campaign, not after it
     }
     const ConfigMap root = ConfigMap::load_file(options->file);
     if (is_fig14_config(root)) return run_fig14_campaign(*options, processes);
-    if (processes.size() > 1 && (options->trial || !options->falsify.empty()))
+    const bool search = !options->falsify.empty() || !options->rare_event.empty();
+    if (processes.size() > 1 && (options->trial || search))
       throw std::invalid_argument(
-          "a single --trial or --falsify runs in one process; start it without mpirun or srun");
+          "a single --trial, --falsify or --rare-event runs in one process; start it without "
+          "mpirun or srun");
+    if (!options->falsify.empty() && !options->rare_event.empty())
+      throw std::invalid_argument("give one of --falsify and --rare-event");
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
     if (!options->falsify.empty()) return run_falsification(campaign, *options);
+    if (!options->rare_event.empty()) {
+      if (options->trial)
+        throw std::invalid_argument("--rare-event runs its own trials, not --trial");
+      return run_rare_event(campaign, *options);
+    }
     if (options->trial) return run_one_trial(campaign, *options);
     if (!options->overrides.empty() || !options->trace.empty())
       throw std::invalid_argument("--set and --trace go with --trial");

@@ -1,5 +1,5 @@
 handover_test(test_campaign_statistics
-  SOURCES test_requirement.cpp test_sequential_test.cpp test_statistics.cpp
+  SOURCES test_rare_event.cpp test_requirement.cpp test_sequential_test.cpp test_statistics.cpp
   LIBRARIES handover::campaign)
 handover_test(test_campaign
   SOURCES test_campaign_diff.cpp test_campaign_fingerprint.cpp test_campaign_report.cpp

@@ -27,6 +27,28 @@ TEST(Distribution, DrawsFollowTheirKind) {
   EXPECT_NEAR(halves / 4000.0, 0.5, 0.04);  // 5 standard errors
 }
 
+// value_at maps a standard normal input through Φ, and a choice's index to its value.
+TEST(Distribution, ValueAtIsTheQuantileOfItsStandardNormalInput) {
+  const double median = 0.0, upper_quartile = 0.6744897501960817;  // Φ⁻¹(0.5), Φ⁻¹(0.75)
+  EXPECT_DOUBLE_EQ(read("{uniform: [1, 3]}").value_at(true, median), 2.0);
+  EXPECT_DOUBLE_EQ(read("{uniform: [1, 3]}").value_at(true, upper_quartile), 2.5);
+  EXPECT_DOUBLE_EQ(read("{normal: [1, 2]}").value_at(true, upper_quartile),
+                   1.0 + 2.0 * upper_quartile);
+  const Distribution choice = read("{choice: [4, 5, 6, 7]}");
+  EXPECT_EQ(choice.choices(), 4u);
+  EXPECT_FALSE(choice.continuous());
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(choice.value_at(true, i), 4.0 + i);
+  // The gate: the value when drawn, else the nominal.
+  const Distribution fault = read("{probability: 0.25, value: {uniform: [1, 2]}, nominal: 0}");
+  EXPECT_EQ(fault.gate_probability(), 0.25);
+  EXPECT_TRUE(fault.continuous());
+  EXPECT_EQ(fault.value_at(false, median), 0.0);
+  EXPECT_EQ(fault.value_at(true, median), 1.5);
+  EXPECT_FALSE(read("2.5").gate_probability() || read("2.5").continuous() ||
+               read("2.5").choices() > 0);
+  EXPECT_EQ(read("2.5").value_at(true, 1.0), 2.5);
+}
+
 TEST(Distribution, ProbabilityGivesTheNominalOtherwise) {
   RandomStream stream(4, 1, RandomPurpose::campaign_parameters);
   const Distribution fault = read("{probability: 0.2, value: {uniform: [1, 2]}, nominal: 0}");

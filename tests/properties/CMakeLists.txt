@@ -9,3 +9,6 @@ handover_test(test_properties_handover_campaign
 handover_test(test_properties_coverage
   SOURCES test_coverage.cpp
   LIBRARIES handover::properties)
+handover_test(test_properties_rare_event
+  SOURCES test_campaign_rare_event.cpp
+  LIBRARIES handover::properties)
