@@ -1,7 +1,6 @@
 #include "properties/campaign_falsification.hpp"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "campaign/trial_executor.hpp"
@@ -24,18 +23,12 @@ nlohmann::json CampaignFalsification::to_json() const {
           {"reproduce", reproduce}};
 }
 
-double property_robustness(const TrialOutcome& outcome, const std::string& property) {
-  const auto verdict = outcome.verdicts.find(property);
-  if (verdict == outcome.verdicts.end()) {
-    std::string known;
-    for (const auto& [name, holds] : outcome.verdicts) known += (known.empty() ? "" : ", ") + name;
-    throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
-                                known);
-  }
-  const nlohmann::json& margins = outcome.details["robustness"];
-  if (margins.contains(property)) return margins[property].get<double>();
-  return verdict->second ? std::numeric_limits<double>::infinity()
-                         : -std::numeric_limits<double>::infinity();
+double checked_robustness(const TrialOutcome& outcome, const std::string& property) {
+  if (const std::optional<double> r = property_robustness(outcome, property)) return *r;
+  std::string known;
+  for (const auto& [name, holds] : outcome.verdicts) known += (known.empty() ? "" : ", ") + name;
+  throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
+                              known);
 }
 
 CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property,
@@ -61,7 +54,7 @@ CampaignFalsification falsify(const HandoverCampaign& campaign, const std::strin
     batch = &points;
     std::vector<double> values;
     for (const TrialOutcome& outcome : run_trials_in_order(executor, points.size()))
-      values.push_back(property_robustness(outcome, property));
+      values.push_back(checked_robustness(outcome, property));
     return values;
   };
   const FalsificationSummary summary = minimise_batch_robustness(box, robustness, options);

@@ -33,8 +33,8 @@ struct CampaignFalsification {
 CampaignFalsification falsify(const HandoverCampaign& campaign, const std::string& property,
                               uint64_t trial, const FalsificationOptions& options, int threads = 1);
 
-// The robustness of `property` in a trial's outcome: its margin, else ±inf as it holds or
-// fails. Throws std::invalid_argument naming the checked properties when it has no verdict.
-double property_robustness(const TrialOutcome& outcome, const std::string& property);
+// property_robustness (handover_campaign.hpp), or std::invalid_argument naming the properties the
+// trial checked when it gave no verdict for this one.
+double checked_robustness(const TrialOutcome& outcome, const std::string& property);
 
 }  // namespace handover

@@ -108,7 +108,7 @@ ValidationSummary validate_falsifications(const HandoverCampaign& campaign,
   });
   const std::vector<TrialOutcome> outcomes = run_trials_in_order(executor, rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
-    rows[i].result.robustness = property_robustness(outcomes[i], rows[i].result.property);
+    rows[i].result.robustness = checked_robustness(outcomes[i], rows[i].result.property);
     summary.results.push_back(rows[i].result);
   }
   return summary;

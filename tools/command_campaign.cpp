@@ -15,6 +15,7 @@
 #include "core/shipped_config.hpp"
 #include "core/text_file.hpp"
 #include "plants/plant_factory.hpp"
+#include "properties/campaign_rare_event.hpp"
 #include "properties/campaign_report_html.hpp"
 #include "properties/counterexample.hpp"
 #include "properties/coverage.hpp"
@@ -36,6 +37,7 @@ struct CampaignCommandOptions {
   std::vector<std::string> overrides;
   std::string trace;
   std::string junit;                       // a JUnit XML report to write
+  std::string rare_event;                  // a property whose failure probability to estimate
   std::optional<std::string> keep_traces;  // "all" or a number: overrides failure_traces.first
   FalsifyCommandOptions falsification;
 };
@@ -172,6 +174,23 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
   check_output_file(o.output, "falsification.json");
   check_output_file(o.output, "falsification.csv");
   run_falsification(campaign, o.falsification, o.trial.value_or(0), o.threads, o.output);
+}
+
+void run_rare_event(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+  check_output_file(o.output, "rare_event.json");
+  std::cerr << "Estimating P(" << o.rare_event << " fails) by cross-entropy importance sampling, "
+            << campaign.config().rare_event.samples_per_stage << " runs a stage\n";
+  const CampaignRareEvent found = estimate_failure_probability(
+      campaign, o.rare_event, o.threads, [](const RareEventStage& stage, uint64_t simulations) {
+        std::cerr << "  level " << stage.level << ", " << stage.failures << " of " << stage.samples
+                  << " failing (" << simulations << " runs so far)\n";
+      });
+  AtomicFile file(o.output + "/rare_event.json");
+  file.stream() << found.to_json().dump(2) << '\n';
+  file.commit();
+  std::cout << "Rare-event estimate over " << found.inputs.size()
+            << " steered inputs (the scenario, each parameter's draw and gate):\n"
+            << found.table() << "Details in " << o.output << "/rare_event.json.\n";
 }
 
 // The campaign's reports, reduced from the trials the estimates use as they come (in index
@@ -322,25 +341,38 @@ void add_campaign_command(CLI::App& app) {
                    "property (default: the campaign's failure_traces, else 10)")
       ->check(CLI::IsMember({"all"}) | CLI::NonNegativeNumber);
   add_falsify_options(*command, options->falsification);
+  command->add_option("--rare-event", options->rare_event,
+                      "Estimate the probability that this property (suite.property) fails, by "
+                      "cross-entropy importance sampling (the campaign's rare_event: options); "
+                      "writes rare_event.json");
   command->callback([options] {
     const CampaignProcesses processes;  // MPI ranks under mpirun or srun, else this process
     check_falsify_options(options->falsification);
     if (!options->junit.empty()) {
-      if (options->trial || falsifies(*options))
+      if (options->trial || falsifies(*options) || !options->rare_event.empty())
         throw std::invalid_argument(
-            "--junit reports a whole campaign, not --trial, --falsify or --validate");
+            "--junit reports a whole campaign, not --trial, --falsify, --validate or "
+            "--rare-event");
       check_writable(options->junit);  // before the campaign, not after it
     }
     const ConfigMap root = ConfigMap::load_file(options->file);
     if (is_fig14_config(root)) return run_fig14_campaign(*options, processes);
-    if (processes.size() > 1 && (options->trial || falsifies(*options)))
+    const bool search = falsifies(*options) || !options->rare_event.empty();
+    if (processes.size() > 1 && (options->trial || search))
       throw std::invalid_argument(
-          "--trial, --falsify and --validate run in one process; start them without mpirun or "
-          "srun");
+          "--trial, --falsify, --validate and --rare-event run in one process; start them "
+          "without mpirun or srun");
+    if (falsifies(*options) && !options->rare_event.empty())
+      throw std::invalid_argument("give one of --falsify (or --validate) and --rare-event");
     const HandoverCampaign campaign(CampaignConfig::load(options->file));
     if (!options->falsification.validate.empty())
       return run_validation(campaign, options->falsification.validate, options->threads);
     if (!options->falsification.properties.empty()) return run_falsification(campaign, *options);
+    if (!options->rare_event.empty()) {
+      if (options->trial)
+        throw std::invalid_argument("--rare-event runs its own trials, not --trial");
+      return run_rare_event(campaign, *options);
+    }
     if (options->trial) return run_one_trial(campaign, *options);
     if (!options->overrides.empty() || !options->trace.empty())
       throw std::invalid_argument("--set and --trace go with --trial");

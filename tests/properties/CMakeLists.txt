@@ -12,3 +12,6 @@ handover_test(test_properties_coverage
 handover_test(test_properties_falsification
   SOURCES test_falsification_report.cpp test_falsification_validation.cpp
   LIBRARIES handover::properties)
+handover_test(test_properties_rare_event
+  SOURCES test_campaign_rare_event.cpp
+  LIBRARIES handover::properties)
