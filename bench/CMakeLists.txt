@@ -2,6 +2,7 @@ add_executable(bench_properties bench_properties.cpp)
 target_link_libraries(bench_properties PRIVATE handover::properties benchmark::benchmark)
 add_executable(bench_plants bench_plants.cpp)
 target_link_libraries(bench_plants PRIVATE handover::plants benchmark::benchmark)
+target_include_directories(bench_plants PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/wam_tick_run.hpp
 if(HANDOVER_WITH_BULLET)
   target_compile_definitions(bench_plants PRIVATE HANDOVER_WITH_BULLET)
 endif()

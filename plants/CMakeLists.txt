@@ -12,7 +12,7 @@ target_link_libraries(handover_plants PUBLIC handover::core handover::robot SUND
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 # The two-arm plant adds its sources from arm/.
 add_subdirectory(arm)
-# The real WAM driver: its libbarrett-free part here, the adapter when HANDOVER_WITH_LIBBARRETT.
+# The real WAM driver: its libbarrett-free part here, the adapter over one of two libbarretts.
 add_subdirectory(wam_driver)
 # The Bullet contact plant adds its sources from bullet/ (HANDOVER_WITH_BULLET).
 if(HANDOVER_WITH_BULLET)

@@ -52,8 +52,7 @@ target_compile_definitions(handover PRIVATE
   HANDOVER_PYTHON="${HANDOVER_PYTHON}"
   HANDOVER_PLOT_DIR="${PROJECT_SOURCE_DIR}/tools/plot")
 
-# The real WAM2 through libbarrett (GPL-3.0: README.md); only with HANDOVER_WITH_LIBBARRETT.
-if(HANDOVER_WITH_LIBBARRETT)
-  add_executable(handover-wam wam/run_on_wam.cpp)
-  target_link_libraries(handover-wam PRIVATE handover::wam_driver handover::simulation CLI11::CLI11)
-endif()
+# WAM2 through libbarrett: the real one with HANDOVER_WITH_LIBBARRETT (GPL-3.0: README.md),
+# else the simulated WAM (plants/wam_driver/simulated_wam).
+add_executable(handover-wam wam/run_on_wam.cpp)
+target_link_libraries(handover-wam PRIVATE handover::wam_driver handover::simulation CLI11::CLI11)

@@ -9,6 +9,7 @@
 #include "core/task.hpp"
 #include "pha/model.hpp"
 #include "plants/plant_factory.hpp"
+#include "plants/wam_driver/simulated_wam/simulated_wam_config.hpp"
 #include "plants/wam_driver/wam_driver_config.hpp"
 #include "properties/campaign_config.hpp"
 #include "properties/fig14_config.hpp"
@@ -34,7 +35,9 @@ void print_reference() {
        wam4_parameters_schema().fields()},
       {"Impedance controller", "configs/impedance_controller.yaml",
        impedance_controller_config_schema().fields()},
-      {"WAM driver", "configs/wam_driver.yaml", wam_driver_config_schema().fields()},
+      {"WAM driver", "configs/wam_driver.yaml, configs/wam_driver_simulated.yaml",
+       wam_driver_config_schema().fields()},
+      {"Simulated WAM", "configs/simulated_wam.yaml", simulated_wam_config_schema().fields()},
       {"PHA model, impedance dynamics", "the `dynamics:` block of configs/pha_model*.yaml",
        impedance_dynamics_fields()},
       {"Task executive", "the `executive:` block of configs/task*.yaml", executive_fields()},

@@ -42,7 +42,8 @@ struct TwoArmState final : PlantState {
   GraspMode mode = GraspMode::empty;
   size_t windows_scheduled = 0;
   std::optional<PendingOutcome> pending;
-  long next_tick = 0;  // control ticks at next_tick · period, never accumulated
+  Wam2Drive* wam2_drive = nullptr;  // WAM2's torques from outside, when set
+  long next_tick = 0;               // control ticks at next_tick · period, never accumulated
 };
 
 JointVector measured_angles(const TwoArmState& s, int arm) {
@@ -58,8 +59,11 @@ JointVector measured_rates(const TwoArmState& s, int arm) {
 
 void control_tick(TwoArmState& s, const Plan& plan, double t) {
   for (int arm = 0; arm < 2; ++arm)
-    s.dynamics.torques_N_m[arm] = s.controllers[arm].tick(
-        set_points(plan, arm), measured_angles(s, arm), measured_rates(s, arm), t);
+    s.dynamics.torques_N_m[arm] =
+        arm == 1 && s.wam2_drive
+            ? s.wam2_drive->tick(t, measured_angles(s, arm), measured_rates(s, arm))
+            : s.controllers[arm].tick(set_points(plan, arm), measured_angles(s, arm),
+                                      measured_rates(s, arm), t);
 }
 
 Eigen::Vector3d initial_object_position(const Plan& plan, const TwoArmDynamics& dynamics,
@@ -88,9 +92,30 @@ std::vector<std::string> TwoArmPlant::extra_columns() const {
 
 std::unique_ptr<PlantState> TwoArmPlant::do_start(const Task& task,
                                                   const TrialConditions& conditions) const {
+  return start_trial(task, conditions, nullptr);
+}
+
+std::unique_ptr<PlantState> TwoArmPlant::start_driven(const Task& task,
+                                                      const TrialConditions& conditions,
+                                                      Wam2Drive& drive) const {
+  auto state = start_trial(task, conditions, &drive);
+  state->time_s = 0.0;
+  state->scenario = task.scenario;
+  return state;
+}
+
+void TwoArmPlant::step(PlantState& state, const Plan& plan, double time_s) const {
+  do_advance(state, plan, time_s);
+  state.time_s = time_s;
+}
+
+std::unique_ptr<PlantState> TwoArmPlant::start_trial(const Task& task,
+                                                     const TrialConditions& conditions,
+                                                     Wam2Drive* drive) const {
   const Plan& plan = task.plan;
   auto state = std::make_unique<TwoArmState>(config_, conditions);
   TwoArmState& s = *state;
+  s.wam2_drive = drive;
   require_reachable_task(s.dynamics.arm(0), s.dynamics.arm(1), plan, conditions.object_mass_kg,
                          "arm plant",
                          "give it a task laid out for its arms (configs/task_arm.yaml)");

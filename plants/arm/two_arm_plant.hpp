@@ -27,6 +27,16 @@ struct TwoArmSnapshot {
   IntegratorStatistics integrator;
 };
 
+// WAM2 driven from outside the plant, as a simulated WAM drives it for the real driver: called
+// at each control tick with WAM2's encoder reading (time, angles, rates), it returns the joint
+// torques held until the next tick, in place of the plant's own controller for WAM2.
+class Wam2Drive {
+ public:
+  virtual ~Wam2Drive() = default;
+  virtual JointTorques tick(double time_s, const JointVector& angles_rad,
+                            const JointVector& rates_rad_per_s) = 0;
+};
+
 class TwoArmPlant final : public Plant {
  public:
   explicit TwoArmPlant(TwoArmPlantConfig config);
@@ -36,11 +46,19 @@ class TwoArmPlant final : public Plant {
 
   TwoArmSnapshot snapshot(const PlantState& state) const;
 
+  // A trial whose WAM2 `drive` controls (it must outlive the trial), stepped by step().
+  std::unique_ptr<PlantState> start_driven(const Task& task, const TrialConditions& conditions,
+                                           Wam2Drive& drive) const;
+  // Advances to `time_s` without sampling: a simulated WAM steps its world tick by tick.
+  void step(PlantState& state, const Plan& plan, double time_s) const;
+
  private:
   std::unique_ptr<PlantState> do_start(const Task& task,
                                        const TrialConditions& conditions) const override;
   void do_advance(PlantState& state, const Plan& plan, double time_s) const override;
   PlantSample do_sample(PlantState& state, const Plan& plan) const override;
+  std::unique_ptr<PlantState> start_trial(const Task& task, const TrialConditions& conditions,
+                                          Wam2Drive* drive) const;
 
   TwoArmPlantConfig config_;
 };

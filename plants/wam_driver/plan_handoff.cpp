@@ -2,24 +2,17 @@
 
 namespace handover {
 
-PlanHandoff::PlanHandoff(const Plan& plan)
-    : current_(std::make_unique<Plan>(plan)), pending_(std::make_unique<Plan>(plan)) {}
+PlanHandoff::PlanHandoff(const Plan& plan) : slots_{plan, plan, plan} {}
 
 void PlanHandoff::publish(const Plan& plan) {
-  const std::lock_guard lock(mutex_);
-  *pending_ = plan;  // the loop's old plan, swapped out, is overwritten here, not freed there
-  fresh_ = true;
+  slots_[trial_slot_] = plan;  // the slot the loop gave back holds an old plan: overwritten here
+  trial_slot_ = shared_.exchange(trial_slot_ | kFresh, std::memory_order_acq_rel) & ~kFresh;
 }
 
 const Plan& PlanHandoff::current() noexcept {
-  if (mutex_.try_lock()) {
-    if (fresh_) {
-      current_.swap(pending_);
-      fresh_ = false;
-    }
-    mutex_.unlock();
-  }
-  return *current_;
+  if (shared_.load(std::memory_order_relaxed) & kFresh)
+    loop_slot_ = shared_.exchange(loop_slot_, std::memory_order_acq_rel) & ~kFresh;
+  return slots_[loop_slot_];
 }
 
 }  // namespace handover

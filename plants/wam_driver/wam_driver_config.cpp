@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/text_file.hpp"
 #include "plants/arm/two_arm_plant_config.hpp"
 
 namespace handover {
@@ -18,7 +19,14 @@ const ConfigSchema<WamDriverConfig>& wam_driver_config_schema() {
   using C = WamDriverConfig;
   static const ConfigSchema<C> schema{
       {
-          field("product_manager_config", &C::product_manager_config, Presence::kOptional),
+          custom<C>(describe_field("product_manager_config", "file", Presence::kOptional),
+                    [](const ConfigMap& map, C& config) {
+                      const std::string path = map.has("product_manager_config")
+                                                   ? map.text("product_manager_config")
+                                                   : "";
+                      config.product_manager_config =
+                          path.empty() ? "" : path_beside(map.file(), path);
+                    }),
           section("wam2", &C::wam2, arm_entry_schema()),
           file_field("controller_file", &C::controller, load_impedance_controller_config),
           field("control_period_s", &C::control_period_s, {1e-4, 0.01}),

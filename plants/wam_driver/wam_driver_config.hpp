@@ -11,8 +11,9 @@
 namespace handover {
 
 struct WamDriverConfig {
-  // libbarrett's ProductManager configuration (bus, WAM); empty: libbarrett's default
-  // (/etc/barrett/default.conf).
+  // libbarrett's ProductManager configuration (bus, WAM), named relative to the driver's file
+  // unless absolute; empty: libbarrett's default (/etc/barrett/default.conf). Built against
+  // the simulated WAM, a simulated WAM file (configs/simulated_wam.yaml).
   std::string product_manager_config;
   Wam4Parameters wam2;
   ImpedanceControllerConfig controller;

@@ -1,12 +1,14 @@
 #include "plants/wam_driver/wam_driver_plant.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 #include <thread>
 
 #include "plants/wam_driver/plan_handoff.hpp"
 #include "plants/wam_driver/wam_recording.hpp"
+#include "plants/wam_driver/wam_tick.hpp"
 #include "robot/reachability.hpp"
 
 namespace handover {
@@ -14,34 +16,6 @@ namespace {
 
 constexpr double kTimeTolerance_s = 1e-9;
 constexpr auto kPollPeriod = std::chrono::milliseconds(1);
-
-JointVector joint_vector(const BarrettArm::Joints& joints) {
-  return Eigen::Map<const JointVector>(joints.data());
-}
-
-// One tick in libbarrett's real-time thread: the simulated arm's controller on the readings,
-// for the newest plan the trial published, and the reading recorded.
-class TickController final : public BarrettArm::Controller {
- public:
-  TickController(const ArmController& controller, double period_s, PlanHandoff& plan,
-                 WamRecorder& recorder)
-      : controller_(controller), period_s_(period_s), plan_(plan), recorder_(recorder) {}
-
-  void tick(long index, const BarrettArm::Joints& angles, const BarrettArm::Joints& rates,
-            BarrettArm::Joints& torques) noexcept override {
-    const double t = static_cast<double>(index) * period_s_;
-    const JointVector q = joint_vector(angles), q_rate = joint_vector(rates);
-    const JointTorques tau = controller_.tick(plan_.current().wam2, q, q_rate, t);
-    Eigen::Map<JointVector>(torques.data()) = tau;
-    recorder_.push({t, q, q_rate, tau});
-  }
-
- private:
-  const ArmController& controller_;
-  const double period_s_;
-  PlanHandoff& plan_;
-  WamRecorder& recorder_;
-};
 
 // One trial. Ending it, normally or by an error, hands the arm back to libbarrett's hold.
 struct WamTrial final : PlantState {
@@ -65,7 +39,7 @@ struct WamTrial final : PlantState {
   BarrettArm& arm;
   PlanHandoff handoff;
   WamRecorder recorder;
-  TickController controller;
+  WamTick controller;
   std::atomic<bool>& busy;
 };
 
@@ -100,7 +74,11 @@ WamDriverPlant::WamDriverPlant(WamDriverConfig config)
       arm_(std::make_unique<BarrettArm>(config_.product_manager_config, config_.control_period_s,
                                         config_.hand)) {}
 
-std::vector<std::string> WamDriverPlant::extra_columns() const { return wam2_reading_columns(); }
+std::vector<std::string> WamDriverPlant::extra_columns() const {
+  std::vector<std::string> columns = wam2_reading_columns();
+  columns.push_back(kMissedTicksColumn);
+  return columns;
+}
 
 std::unique_ptr<PlantState> WamDriverPlant::do_start(const Task& task,
                                                      const TrialConditions&) const {
@@ -130,11 +108,15 @@ void WamDriverPlant::do_advance(PlantState& state, const Plan& plan, double time
 
 PlantSample WamDriverPlant::do_sample(PlantState& state, const Plan& plan) const {
   const auto& trial = static_cast<const WamTrial&>(state);
-  const std::optional<WamReading> reading = trial.recorder.latest_at(state.time_s);
-  if (!reading)
+  const std::optional<size_t> latest = trial.recorder.latest_index_at(state.time_s);
+  if (!latest)
     throw std::logic_error("wam plant: no reading at " + std::to_string(state.time_s) + " s");
-  PlantSample sample = wam2_sample(kinematics_, plan, *reading);
+  const WamReading& reading = trial.recorder[*latest];
+  PlantSample sample = wam2_sample(kinematics_, plan, reading);
   sample.sample.time_s = state.time_s;  // the row's time; the reading's is within a tick of it
+  // Reading k is tick k unless the loop missed periods before it.
+  const long tick = std::lround(reading.time_s / config_.control_period_s);
+  sample.extras.push_back(static_cast<double>(tick - static_cast<long>(*latest)));
   return sample;
 }
 

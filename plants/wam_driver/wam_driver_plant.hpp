@@ -1,10 +1,10 @@
 #pragma once
-// The real WAM2 as a Plant (built only with -DHANDOVER_WITH_LIBBARRETT=ON). A thin adapter:
-// libbarrett's 500 Hz loop (BarrettArm) runs ArmController::tick, the simulated arm's controller,
-// on the WAM's joint readings and pushes each reading into a WamRecorder; advancing publishes the
-// task to the loop, sends the due hand commands, and waits for the loop to reach the time; a
-// sample is wam2_sample of the latest reading. No true mode: a real arm has none. One trial at
-// a time: there is one arm.
+// The real WAM2 as a Plant, over libbarrett: Barrett's with -DHANDOVER_WITH_LIBBARRETT=ON, else
+// the simulated WAM's (simulated_wam/). A thin adapter: libbarrett's 500 Hz loop (BarrettArm)
+// runs WamTick, the simulated arm's controller on the WAM's joint readings, which records each
+// reading in a WamRecorder; advancing publishes the task to the loop, sends the due hand
+// commands, and waits for the loop to reach the time; a sample is wam2_sample of the latest
+// reading. No true mode: a real arm has none. One trial at a time: there is one arm.
 #include <atomic>
 #include <memory>
 
@@ -15,6 +15,10 @@
 #include "robot/impedance_controller.hpp"
 
 namespace handover {
+
+// The extra column beside wam2_reading_columns(): control periods libbarrett's loop missed so
+// far (a tick's index is the WAM clock's, so a missed period leaves a gap).
+inline constexpr const char* kMissedTicksColumn = "missed_ticks";
 
 class WamDriverPlant final : public Plant {
  public:

@@ -32,11 +32,17 @@ bool WamRecorder::push(const WamReading& reading) noexcept {
 }
 
 std::optional<WamReading> WamRecorder::latest_at(double time_s) const {
+  const std::optional<size_t> index = latest_index_at(time_s);
+  if (!index) return std::nullopt;
+  return readings_[*index];
+}
+
+std::optional<size_t> WamRecorder::latest_index_at(double time_s) const {
   const auto end = readings_.begin() + static_cast<std::ptrdiff_t>(size());
   const auto after = std::upper_bound(readings_.begin(), end, time_s + kTimeTolerance_s,
                                       [](double t, const WamReading& r) { return t < r.time_s; });
   if (after == readings_.begin()) return std::nullopt;
-  return *(after - 1);
+  return static_cast<size_t>(after - readings_.begin()) - 1;
 }
 
 }  // namespace handover

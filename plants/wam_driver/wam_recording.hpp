@@ -31,6 +31,8 @@ class WamRecorder {
   const WamReading& operator[](size_t index) const { return readings_[index]; }
   // The latest reading at or before `time_s` (within 1e-9 s), none if there is none yet.
   std::optional<WamReading> latest_at(double time_s) const;
+  // Its index.
+  std::optional<size_t> latest_index_at(double time_s) const;
 
  private:
   std::vector<WamReading> readings_;

@@ -1,28 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
 #include "handover_window.hpp"
 #include "pha/estimator.hpp"
-
-// Counts heap allocations while a test asks for it: estimator steps must make none.
-namespace {
-long allocations_seen = 0;
-bool counting_allocations = false;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting_allocations) ++allocations_seen;
-  if (void* memory = std::malloc(size ? size : 1)) return memory;
-  throw std::bad_alloc();
-}
-// Not inlined: GCC 12 would otherwise see `free` on memory from `new` at each inlined delete and
-// warn (-Wmismatched-new-delete), though this pair is what replaces both.
-[[gnu::noinline]] void operator delete(void* memory) noexcept { std::free(memory); }
-[[gnu::noinline]] void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
+#include "support/counting_allocator.hpp"
 
 namespace handover {
 namespace {
@@ -96,20 +79,18 @@ TEST(Estimator, StepsAllocateNoMemoryAfterConstruction) {
     auto estimator = make_estimator(name, discrete, {.k = 20});
     estimator->initialise(inputs.observations.col(0));
     Eigen::VectorXd held(inputs.inputs.rows());
-    allocations_seen = 0;
-    counting_allocations = true;
     {
+      const testing::CountingScope probing;
       std::vector<double> probe(16);  // the counter itself works
       keep_alive(probe);
+      ASSERT_GE(probing.allocations(), 1);
     }
-    ASSERT_GE(allocations_seen, 1);
-    allocations_seen = 0;
+    const testing::CountingScope counted;
     for (long k = 1; k < inputs.observations.cols(); ++k) {
       held = 0.5 * (inputs.inputs.col(k - 1) + inputs.inputs.col(k));
       estimator->step(inputs.commands[k - 1], held, inputs.observations.col(k));
     }
-    counting_allocations = false;
-    EXPECT_EQ(allocations_seen, 0) << name;
+    EXPECT_EQ(counted.allocations(), 0) << name;
   }
 }
 

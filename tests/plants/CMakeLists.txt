@@ -4,9 +4,7 @@ handover_test(test_plants
   LIBRARIES handover::plants ${orocos_kdl_LIBRARIES})
 target_include_directories(test_plants PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 add_subdirectory(arm)
-handover_test(test_plants_wam_driver
-  SOURCES wam_driver/test_wam_recording.cpp wam_driver/test_wam_driver_config.cpp
-  LIBRARIES handover::plants)
+add_subdirectory(wam_driver)
 if(HANDOVER_WITH_BULLET)
   add_subdirectory(bullet)
 endif()

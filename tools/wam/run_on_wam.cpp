@@ -1,6 +1,9 @@
-// handover-wam: the hand-over task on the real WAM2 with the estimator in the loop, recorded as
-// a trace (the schema `handover simulate` writes; no true mode). Links libbarrett: GPL-3.0.
+// handover-wam: the hand-over task on WAM2 with the estimator in the loop, recorded as a trace
+// (the schema `handover simulate` writes; no true mode). Built with HANDOVER_WITH_LIBBARRETT it
+// links Barrett's libbarrett (GPL-3.0) and drives the real arm; otherwise the simulated WAM
+// (plants/wam_driver/simulated_wam; --config configs/wam_driver_simulated.yaml).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
 #include "core/atomic_file.hpp"
@@ -34,8 +37,15 @@ int main(int argc, char** argv) {
     const OnlineTrial trial =
         run_online_trial(plant, plant.sample_period_s(), task, model, {mass_kg, 0, 0}, {});
     write_trace(trial.trace, output);
+    // The last row's count: every period missed in the trial.
+    const std::vector<std::string>& columns = trial.trace.extra_columns;
+    const auto missed = std::find(columns.begin(), columns.end(), kMissedTicksColumn);
+    const double missed_ticks =
+        trial.trace.extra_values[trial.trace.extra_values.size() - columns.size() +
+                                 static_cast<size_t>(missed - columns.begin())];
     std::cout << "Ran scenario '" << scenario << "' on WAM2: " << trial.trace.samples.size()
-              << " samples; trace written to " << output << ".\n";
+              << " samples; libbarrett's loop missed " << missed_ticks
+              << " control periods; trace written to " << output << ".\n";
   } catch (const std::exception& error) {
     std::cerr << "handover-wam: error: " << error.what() << '\n';
     return 1;
