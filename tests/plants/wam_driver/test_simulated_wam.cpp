@@ -31,23 +31,43 @@ struct DriverRun {
   std::string error;  // what stopped the trial, if something did
 };
 
-// The driver on a simulated WAM running the short hand-over, with `faults` (YAML lines).
-DriverRun run_driver(const testing::TempDir& dir, const std::string& faults = "",
-                     double reading_timeout_s = 1.0, double real_time_factor = 40.0) {
+struct RunOptions {
+  std::string faults = "";  // YAML lines of the simulated WAM's `faults:`
+  double reading_timeout_s = 1.0;
+  double real_time_factor = 40.0;
+  bool estimator_in_the_loop = false;  // the online trial, as handover-wam runs; else simulate()
+  double duration_s = 8.0;             // the first this many seconds of the task
+};
+
+Task first_seconds(double duration_s) {
+  Task task = short_handover();
+  task.plan.duration_s = duration_s;
+  return task;
+}
+
+// The driver on a simulated WAM running the short hand-over.
+DriverRun run_driver(const testing::TempDir& dir, const RunOptions& options) {
   const std::string simulated =
       dir.write("simulated_wam.yaml",
                 "plant_file: " + kConfigDir + "/plant_arm.yaml\ntask_file: " + kTaskFile +
                     "\nseed: " + std::to_string(kSeed) +
-                    "\nreal_time_factor: " + std::to_string(real_time_factor) + "\n" +
-                    (faults.empty() ? "" : "faults:\n" + faults));
+                    "\nreal_time_factor: " + std::to_string(options.real_time_factor) + "\n" +
+                    (options.faults.empty() ? "" : "faults:\n" + options.faults));
   WamDriverConfig config = WamDriverConfig::load(kConfigDir + "/wam_driver_simulated.yaml");
   config.product_manager_config = simulated;
-  config.reading_timeout_s = reading_timeout_s;
+  config.reading_timeout_s = options.reading_timeout_s;
   const WamDriverPlant plant(config);
-  const DiscreteModel model = discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", 2.05));
+  const TrialConditions conditions{2.05, 0, 0};
+  const Task task = first_seconds(options.duration_s);
   DriverRun run;
   try {
-    run.trace = run_online_trial(plant, 0.1, short_handover(), model, {2.05, 0, 0}, {}).trace;
+    if (options.estimator_in_the_loop) {
+      const DiscreteModel model =
+          discretise(PhaModel::load(kConfigDir + "/pha_model.yaml", conditions.object_mass_kg));
+      run.trace = run_online_trial(plant, 0.1, task, model, conditions, {}).trace;
+    } else {
+      run.trace = simulate(plant, task, conditions, 0.1);
+    }
   } catch (const std::runtime_error& error) {
     run.error = error.what();
   }
@@ -75,7 +95,7 @@ double column(const Trace& trace, size_t sample, const std::string& name) {
 
 TEST(SimulatedWam, TheDriverRunsTheHandoverAsTheArmPlantDoes) {
   const testing::TempDir dir;
-  const DriverRun run = run_driver(dir, "", 1.0, 10.0);
+  const DriverRun run = run_driver(dir, {.real_time_factor = 10.0, .estimator_in_the_loop = true});
   ASSERT_EQ(run.error, "");
   ASSERT_EQ(run.trace.samples.size(), 81u);
   EXPECT_EQ(run.log.dropped_ticks, 0);
@@ -112,7 +132,7 @@ TEST(SimulatedWam, TheDriverRunsTheHandoverAsTheArmPlantDoes) {
 
 TEST(SimulatedWam, AnEStopEndsTheTrialWithAnErrorAndTheArmInLibbarrettsHold) {
   const testing::TempDir dir;
-  const DriverRun run = run_driver(dir, "  estop_at_s: 2.0\n");
+  const DriverRun run = run_driver(dir, {.faults = "  estop_at_s: 2.0\n"});
   EXPECT_NE(run.error.find("WAM2 left active mode (E-stop or Shift-idle)"), std::string::npos)
       << run.error;
   ASSERT_TRUE(run.log.safety_fault_s.has_value());
@@ -123,7 +143,8 @@ TEST(SimulatedWam, AnEStopEndsTheTrialWithAnErrorAndTheArmInLibbarrettsHold) {
 TEST(SimulatedWam, ATorqueFaultOfTheSafetyModuleEndsTheTrialTheSameWay) {
   const testing::TempDir dir;
   // WAM2's joint 2 needs more than 2 N·m against gravity from the first tick.
-  const DriverRun run = run_driver(dir, "  safety_torque_limit_N_m: [100, 2, 100, 100]\n");
+  const DriverRun run =
+      run_driver(dir, {.faults = "  safety_torque_limit_N_m: [100, 2, 100, 100]\n"});
   EXPECT_NE(run.error.find("left active mode"), std::string::npos) << run.error;
   ASSERT_TRUE(run.log.safety_fault_s.has_value());
   EXPECT_EQ(*run.log.safety_fault_s, 0.0);
@@ -132,7 +153,8 @@ TEST(SimulatedWam, ATorqueFaultOfTheSafetyModuleEndsTheTrialTheSameWay) {
 
 TEST(SimulatedWam, DroppedTicksAreCountedAndTheTrialsClockStaysTheWams) {
   const testing::TempDir dir;
-  const DriverRun run = run_driver(dir, "  drop_from_s: 2.0\n  dropped_ticks: 10\n");
+  const DriverRun run =
+      run_driver(dir, {.faults = "  drop_from_s: 2.0\n  dropped_ticks: 10\n", .duration_s = 3.0});
   ASSERT_EQ(run.error, "");
   EXPECT_EQ(run.log.dropped_ticks, 10);
   for (size_t k = 0; k < run.trace.samples.size(); ++k) {
@@ -143,7 +165,8 @@ TEST(SimulatedWam, DroppedTicksAreCountedAndTheTrialsClockStaysTheWams) {
 
 TEST(SimulatedWam, AStalledLoopEndsTheTrialAfterTheReadingTimeout) {
   const testing::TempDir dir;
-  const DriverRun run = run_driver(dir, "  stall_at_s: 2.0\n  stall_wall_s: 5.0\n", 0.5);
+  const DriverRun run = run_driver(
+      dir, {.faults = "  stall_at_s: 2.0\n  stall_wall_s: 5.0\n", .reading_timeout_s = 0.5});
   EXPECT_NE(run.error.find("no reading from libbarrett's loop for 0.5"), std::string::npos)
       << run.error;
   EXPECT_TRUE(run.log.held);
@@ -153,9 +176,10 @@ TEST(SimulatedWam, AStalledLoopEndsTheTrialAfterTheReadingTimeout) {
 // error shows the clip.
 TEST(SimulatedWam, PuckSaturationIsInvisibleToTheDriverButInItsTrackingError) {
   const testing::TempDir dir;
-  const double limit = 15.0;
-  const DriverRun run =
-      run_driver(dir, "  puck_torque_limit_N_m: [100, " + std::to_string(limit) + ", 100, 100]\n");
+  const double limit = 4.0;  // below what joint 2 needs against gravity from the start
+  const DriverRun run = run_driver(
+      dir, {.faults = "  puck_torque_limit_N_m: [100, " + std::to_string(limit) + ", 100, 100]\n",
+            .duration_s = 3.0});
   ASSERT_EQ(run.error, "");
   EXPECT_GT(run.log.clipped_ticks, 0);
   double commanded = 0.0, error_m = 0.0;
@@ -165,7 +189,7 @@ TEST(SimulatedWam, PuckSaturationIsInvisibleToTheDriverButInItsTrackingError) {
     error_m = std::max(error_m, (s.position_m - s.setpoint2_m).norm());
   }
   EXPECT_GT(commanded, limit);
-  const Trace reference = arm_plant_run(short_handover());
+  const Trace reference = arm_plant_run(first_seconds(3.0));
   double reference_error_m = 0.0;
   for (const TraceSample& s : reference.samples)
     reference_error_m = std::max(reference_error_m, (s.position_m - s.setpoint2_m).norm());

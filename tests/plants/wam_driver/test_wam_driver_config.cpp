@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "plants/wam_driver/simulated_wam/simulated_wam_config.hpp"
 #include "plants/wam_driver/wam_driver_config.hpp"
 #include "support/input_error.hpp"
 
@@ -43,6 +44,33 @@ TEST(WamDriverConfig, ErrorsNameFileLineAndField) {
               WamDriverConfig::read(shipped_with("hand: true", "hand: true\nspeed: 3"));
             }).find("speed"),
             std::string::npos);
+}
+
+TEST(WamDriverConfig, TheSimulatedOneNamesTheSimulatedWamBesideIt) {
+  const WamDriverConfig config = WamDriverConfig::load(kConfigDir + "/wam_driver_simulated.yaml");
+  EXPECT_EQ(config.product_manager_config, kConfigDir + "/simulated_wam.yaml");
+  const SimulatedWamConfig simulated = SimulatedWamConfig::load(config.product_manager_config);
+  // The driver's model of WAM2 is the simulated world's WAM2.
+  EXPECT_TRUE(config.wam2.base_in_world.isApprox(simulated.world.wam2.base_in_world));
+  EXPECT_EQ(simulated.task_file, kConfigDir + "/task_arm.yaml");
+  EXPECT_FALSE(simulated.faults.estop_at_s.has_value());
+  EXPECT_EQ(simulated.faults.dropped_ticks, 0);
+}
+
+TEST(SimulatedWamConfig, ErrorsNameFileLineAndField) {
+  const std::string head = "plant_file: " + kConfigDir +
+                           "/plant_arm.yaml\ntask_file: " + kConfigDir + "/task_arm.yaml\n";
+  EXPECT_EQ(
+      testing::input_error_message([&] {
+        SimulatedWamConfig::read(
+            ConfigMap::load_text(head + "faults:\n  dropped_ticks: -1\n", "sim.yaml"));
+      }),
+      "sim.yaml:4: field 'faults.dropped_ticks': value -1 outside the allowed range [0, 1e+06]");
+  EXPECT_NE(
+      testing::input_error_message([&] {
+        SimulatedWamConfig::read(ConfigMap::load_text(head + "faults: {estop_s: 2}\n", "sim.yaml"));
+      }).find("estop_s"),
+      std::string::npos);
 }
 
 }  // namespace
