@@ -157,13 +157,7 @@ std::string CampaignRareEvent::table() const {
 CampaignRareEvent estimate_failure_probability(const HandoverCampaign& campaign,
                                                const std::string& property, int threads,
                                                const RareEventProgress& progress) {
-  const std::vector<std::string> known = campaign.property_names();
-  if (std::find(known.begin(), known.end(), property) == known.end()) {
-    std::string list;
-    for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
-    throw std::invalid_argument("the campaign checks no property '" + property + "'; it checks " +
-                                list);
-  }
+  campaign.check_property_name(property);
   const CampaignConfig& config = campaign.config();
   const CampaignInputs inputs(config);
   CampaignRareEvent result;

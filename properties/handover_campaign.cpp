@@ -92,6 +92,17 @@ HandoverCampaign::HandoverCampaign(CampaignConfig config)
   }
 }
 
+void HandoverCampaign::check_property_name(const std::string& property) const {
+  const std::vector<std::string> known = property_names();
+  if (std::find(known.begin(), known.end(), property) != known.end()) return;
+  const std::string suggestion = nearest(property, known);
+  std::string list;
+  for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+  throw std::invalid_argument(
+      "the campaign checks no property '" + property + "'; " +
+      (suggestion.empty() ? "it checks " + list : "did you mean '" + suggestion + "'?"));
+}
+
 std::vector<std::string> HandoverCampaign::property_names() const {
   std::vector<std::string> names = {"task.safe"};
   for (TaskOutcome o : kTaskOutcomes) names.push_back("outcome." + std::string(to_string(o)));

@@ -31,6 +31,8 @@ class HandoverCampaign {
   // The names of the verdicts this campaign's trials may report (some only in some scenarios):
   // the suites' properties, the task's requirements and outcome indicators, physics.*.
   std::vector<std::string> property_names() const;
+  // Throws std::invalid_argument, with the nearest name or the list, unless it is one of them.
+  void check_property_name(const std::string& property) const;
   TrialParameters draw_parameters(uint64_t trial) const;
   // Trial `trial` with the given parameters (drawn, or changed while shrinking).
   HandoverTrial run(uint64_t trial, const TrialParameters& parameters) const;

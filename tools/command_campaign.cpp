@@ -177,6 +177,7 @@ void run_falsification(const HandoverCampaign& campaign, const CampaignCommandOp
 }
 
 void run_rare_event(const HandoverCampaign& campaign, const CampaignCommandOptions& o) {
+  campaign.check_property_name(o.rare_event);
   check_output_file(o.output, "rare_event.json");
   std::cerr << "Estimating P(" << o.rare_event << " fails) by cross-entropy importance sampling, "
             << campaign.config().rare_event.samples_per_stage << " runs a stage\n";

@@ -20,6 +20,9 @@ sed 's/^command_window_steps: 10/command_window_steps: 0/' "$configs/pha_model.y
 printf 'name: s\nproperties:\n  - {name: p, formula: "always[5,1] x > 0"}\n' > empty_window.yaml
 sed -e "s|\.\./|$configs/|g" -e 's/plant.unmodelled_effects.coulomb_friction_N:/plant.unmodelled_effects.friction_N:/' \
   "$configs/campaigns/default.yaml" > bad_plant_parameter.yaml
+sed -e "s|\.\./|$configs/|g" "$configs/campaigns/glitch_while_carrying.yaml" > glitch.yaml
+sed 's/^rare_event: .*/rare_event: {samples_per_stage: 1000, elite_share: 0.7}/' glitch.yaml \
+  > bad_rare_event.yaml
 mkdir a_directory
 
 failures=0
@@ -33,7 +36,7 @@ expect_failure() {
   local problem=""
   if [ "$status" -eq 0 ]; then problem="exit code 0"; fi
   if ! grep -qF -- "$fragment" stdout.txt stderr.txt; then problem="$problem; no '$fragment'"; fi
-  if compgen -G 'out.*' > /dev/null; then problem="$problem; left $(echo out.*)"; rm -f out.*; fi
+  if compgen -G 'out.*' > /dev/null; then problem="$problem; left $(echo out.*)"; rm -rf out.*; fi
   if [ -n "$problem" ]; then
     echo "FAIL: $*: $problem"
     cat stdout.txt stderr.txt
@@ -67,6 +70,16 @@ expect_failure "unknown scenario 'dropped'" "$cli" simulate --scenario dropped -
 expect_failure "unknown plant 'mujoco'" "$cli" simulate --plant mujoco -o out.csv
 expect_failure "field 'parameters.plant.unmodelled_effects.friction_N': the endpoint plant rejects" \
   "$cli" campaign bad_plant_parameter.yaml -o out.campaign
+expect_failure "no property 'controller.carrying_trackng_settles'; did you mean 'controller.carrying_tracking_settles'?" \
+  "$cli" campaign glitch.yaml --rare-event controller.carrying_trackng_settles -o out.rare
+expect_failure "field 'rare_event.elite_share': value 0.7 outside the allowed range" \
+  "$cli" campaign bad_rare_event.yaml --rare-event controller.carrying_tracking_settles -o out.rare
+expect_failure "--rare-event runs its own trials, not --trial" \
+  "$cli" campaign glitch.yaml --rare-event controller.carrying_tracking_settles --trial 3 \
+  -o out.rare
+expect_failure "give one of --falsify (or --validate) and --rare-event" \
+  "$cli" campaign glitch.yaml --rare-event controller.carrying_tracking_settles \
+  --falsify controller.carrying_tracking_settles -o out.rare
 expect_failure "empty_window.yaml:3: field 'properties[0].formula'" \
   "$cli" check empty_window.yaml "$trace" --json out.json
 
