@@ -45,8 +45,9 @@ struct RareEventOptions {
   // Each fit's σ is widened by this factor. A fit to samples of a density narrower than the
   // failure region underestimates its spread, stage after stage; sampling narrower than the
   // target makes the weights heavy-tailed, the estimate low and its interval too short (on a
-  // three-dimensional corner of probability 1e-5 the 95 % interval held the truth for 94 of
-  // 200 seeds at 1.0, for 192 at 1.5: tests/campaign/test_rare_event.cpp).
+  // three-dimensional corner of probability 1e-5, the problem and seeds of
+  // tests/campaign/test_rare_event.cpp's coverage test, the 95 % interval held the truth for 1 of
+  // 200 seeds at 1.0, for 191 at 1.5).
   double sigma_inflation = 1.5;
   // No category's fitted probability falls below this (before renormalising): a category no
   // elite has shown yet is not known to be harmless, and one the fit dropped is never seen again.

@@ -164,31 +164,28 @@ CampaignRareEvent estimate_failure_probability(const HandoverCampaign& campaign,
   result.property = property;
   result.inputs = inputs.names();
 
-  // The batch being scored; the executor's trial function reads it by sample index.
+  // Point i of the batch under way runs as the executor's trial i, sample batch_first + i.
   const std::vector<std::vector<double>>* batch = nullptr;
   uint64_t batch_first = 0;
   std::atomic<uint64_t> errored = 0;
-  ThreadTrialExecutor executor(threads, [&](uint64_t sample) {
-    const std::vector<double>& z = (*batch)[sample - batch_first];
+  ThreadTrialExecutor executor(threads, [&](uint64_t i) {
+    const std::vector<double>& x = (*batch)[i];
     try {
-      return campaign.run(inputs.trial(z, sample), inputs.parameters(z)).outcome;
+      return campaign.run(inputs.trial(x, batch_first + i), inputs.parameters(x)).outcome;
     } catch (const std::exception&) {
       ++errored;
-      return TrialOutcome{};
+      return TrialOutcome{};  // no verdicts: counted as failing below
     }
   });
   const BatchScore score = [&](const std::vector<std::vector<double>>& points, uint64_t first) {
     batch = &points;
     batch_first = first;
-    std::vector<uint64_t> indices(points.size());
-    for (size_t i = 0; i < points.size(); ++i) indices[i] = first + i;
-    std::vector<double> scores(points.size());
-    executor.run(indices, [&](TrialRecord record) {
-      const bool ran = !record.outcome.verdicts.empty();
-      const std::optional<double> r = property_robustness(record.outcome, property);
-      scores[record.index - first] = ran ? r.value_or(std::numeric_limits<double>::infinity())
-                                         : -std::numeric_limits<double>::infinity();
-    });
+    std::vector<double> scores;
+    for (const TrialOutcome& outcome : run_trials_in_order(executor, points.size()))
+      scores.push_back(outcome.verdicts.empty()
+                           ? -std::numeric_limits<double>::infinity()
+                           : property_robustness(outcome, property)
+                                 .value_or(std::numeric_limits<double>::infinity()));
     return scores;
   };
   const auto start = std::chrono::steady_clock::now();
